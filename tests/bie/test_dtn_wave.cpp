@@ -66,6 +66,68 @@ TEST_CASE("Finite depth, box on the seabed: the DtN map reproduces cylindrical w
   CHECK(e1 < 0.1);  // guards against O(1) failures (a sign error gives errors near 1 or above)
 }
 
+TEST_CASE("The lean multi-solution DtN check equals the full operators and the one-solution check",
+          "[bie][accuracy]")
+{
+  // apply_dirichlet_to_neumann (no U, W or V⁻¹ U; one LU for all columns) against
+  // static_operators + frequency_operators + dirichlet_to_neumann, and dtn_errors for several
+  // solutions against dtn_error one by one, on coarse surfaces: finite depth on the seabed
+  // (cylindrical waves of all three kinds) and deep water, lifted (point sources).
+  const double depth = 1.0, nu = 1.0;
+  const bie::Box seabed{0.0, 0.0, 0.5, 0.5, depth, true};
+  const green::FiniteDepthGreen g(nu, depth);
+  std::vector<bie::CylindricalWave> waves;
+  for (int mode = 0; mode <= 2; ++mode) {
+    const double kappa = mode == 0 ? special::wavenumber(nu, depth) : special::evanescent_wavenumbers(nu, depth, mode).back();
+    waves.push_back({mode == 0, kappa, depth, mode == 1 ? 2 : 1, 0.1, -0.05});
+  }
+  const double h = 0.5;
+  const auto s = bie::box_surface<element::Quad8>(seabed, h);
+  Eigen::MatrixXcd phi(s.n_potential(), static_cast<Eigen::Index>(waves.size()));
+  for (std::size_t c = 0; c < waves.size(); ++c)
+    for (int j = 0; j < s.n_potential(); ++j) phi(j, static_cast<Eigen::Index>(c)) = waves[c].value(s.nodes[j]);
+  const auto op = bie::static_operators(s, bie::singular_model(g));
+  const Eigen::MatrixXcd q_full = bie::dirichlet_to_neumann(bie::frequency_operators(s, op, g, nu)) * phi;
+  const Eigen::MatrixXcd q_lean = bie::apply_dirichlet_to_neumann(s, bie::singular_model(g), g, nu, phi);
+  INFO("max |q_lean - q_full| / max |q_full| = " << (q_lean - q_full).cwiseAbs().maxCoeff() / q_full.cwiseAbs().maxCoeff());
+  CHECK((q_lean - q_full).cwiseAbs().maxCoeff() <= 1e-12 * q_full.cwiseAbs().maxCoeff());
+
+  const auto many = bie::dtn_errors<element::Quad8>(seabed, h, g, nu, waves);
+  REQUIRE(many.size() == waves.size());
+  for (std::size_t c = 0; c < waves.size(); ++c) {
+    const auto one = bie::dtn_error<element::Quad8>(seabed, h, g, nu, waves[c]);
+    const double full = bie::flux_relative_error(s, op, Eigen::VectorXcd(q_full.col(static_cast<Eigen::Index>(c))), waves[c]);
+    INFO("wave " << c << ": many " << many[c].relative_error << ", one " << one.relative_error << ", full " << full);
+    CHECK(many[c].n_flux == s.n_flux());
+    CHECK(many[c].n_potential == s.n_potential());
+    CHECK(test::close(many[c].relative_error, one.relative_error, 1e-12));
+    CHECK(test::close(many[c].relative_error, full, 1e-12));
+    CHECK(many[c].relative_error > 1e-3);  // a real error at this coarse level, not a round-off zero
+  }
+
+  // Deep water, lifted box, two point sources.
+  const bie::Box lifted{0.0, 0.0, 0.5, 0.5, 0.5, false};
+  const green::InfiniteDepthGreen deep(nu);
+  const std::vector<bie::PointSourceField<green::InfiniteDepthGreen>> sources{{deep, {0.1, -0.05, -0.25}},
+                                                                            {deep, {-0.2, 0.1, -0.3}}};
+  const auto deep_many = bie::dtn_errors<element::Quad8>(lifted, 0.25, deep, nu, sources);
+  const auto sd = bie::box_surface<element::Quad8>(lifted, 0.25);
+  const auto opd = bie::static_operators(sd, bie::singular_model(deep));
+  const Eigen::MatrixXcd dtn = bie::dirichlet_to_neumann(bie::frequency_operators(sd, opd, deep, nu));
+  for (std::size_t c = 0; c < sources.size(); ++c) {
+    Eigen::VectorXcd phi_c(sd.n_potential());
+    for (int j = 0; j < sd.n_potential(); ++j) phi_c(j) = sources[c].value(sd.nodes[j]);
+    const double full = bie::flux_relative_error(sd, opd, Eigen::VectorXcd(dtn * phi_c), sources[c]);
+    INFO("source " << c << ": many " << deep_many[c].relative_error << ", full " << full);
+    CHECK(test::close(deep_many[c].relative_error, full, 1e-12));
+  }
+
+  CHECK_THROWS_WITH(bie::apply_dirichlet_to_neumann(s, bie::singular_model(g), g, nu, Eigen::MatrixXcd(3, 1)),
+                    Catch::Contains("potential unknowns"));
+  CHECK_THROWS_WITH(bie::dtn_errors<element::Quad8>(seabed, h, g, nu, std::vector<bie::CylindricalWave>{}),
+                    Catch::Contains("no exact solutions"));
+}
+
 TEST_CASE("At a predicted irregular frequency the DtN map fails; a box of another aspect ratio does not",
           "[bie][accuracy]")
 {

@@ -189,6 +189,123 @@ struct StaticOperators {
   int n_gauss() const { return static_cast<int>(gauss_x.size()); }
 };
 
+namespace detail {
+
+/// The regular Gauss points (SmoothPoints × SmoothPoints per element) for the smooth remainder
+/// G − S: op.gauss_points, the gathered op.gauss_* and the weight × shape matrices.
+template <int SmoothPoints, class F>
+void smooth_quadrature(const BoundarySurface<F>& s, StaticOperators<F>& op)
+{
+  static_assert(SmoothPoints >= 1 && SmoothPoints <= 16, "static_operators: SmoothPoints in [1, 16]");
+  const int nq = s.n_flux(), np = s.n_potential();
+  op.gauss_points.assign(s.n_elements(), {});
+  std::vector<Eigen::Triplet<double>> potential_entries, flux_entries;
+  for (int e = 0; e < s.n_elements(); ++e) {
+    const auto x = s.element_nodes(e);
+    // With no sources `subdivide` does not split: a plain tensor Gauss rule.
+    subdivide<F, SmoothPoints>(x, {}, {-1, -1}, {1, 1}, 0, op.gauss_points[e], e);
+    for (const auto& q : op.gauss_points[e]) {
+      const int k = op.n_gauss();
+      op.gauss_x.push_back(q.x[0]);
+      op.gauss_y.push_back(q.x[1]);
+      op.gauss_z.push_back(q.x[2]);
+      op.gauss_nx.push_back(q.unit_normal[0]);
+      op.gauss_ny.push_back(q.unit_normal[1]);
+      op.gauss_nz.push_back(q.unit_normal[2]);
+      for (int a = 0; a < F::n_nodes; ++a) {
+        potential_entries.emplace_back(s.elements[e][a], k, q.weight * q.shape[a]);
+        flux_entries.emplace_back(s.element_flux[e][a], k, q.weight * q.shape[a]);
+      }
+    }
+  }
+  op.shape_weight_potential.resize(np, op.n_gauss());
+  op.shape_weight_potential.setFromTriplets(potential_entries.begin(), potential_entries.end());
+  op.shape_weight_flux.resize(nq, op.n_gauss());
+  op.shape_weight_flux.setFromTriplets(flux_entries.begin(), flux_entries.end());
+}
+
+/// The integrals of the singular terms, collocation point after collocation point: calls
+/// row(i, u_rankine, u_log, v_rankine, v_log) with the dense rows i of U_rankine, U_log
+/// (length n_potential) and V_rankine, V_log (length n_flux) of StaticOperators.
+template <class F, class Row>
+void singular_rows(const BoundarySurface<F>& s, const SingularModel& model, Row&& row)
+{
+  const int nq = s.n_flux(), np = s.n_potential();
+  // Singular terms: per collocation point and element. Elements far from p and from its
+  // images (diameter ≤ 0.75 × distance, the criterion `subdivide` applies at its root) use a
+  // cached 5 × 5 Gauss rule; the others are subdivided or, if they hold p, get a Duffy rule.
+  std::vector<std::vector<quadrature::SurfaceQuadraturePoint<F>>> far_points(s.n_elements());
+  std::vector<Point3> centre(s.n_elements());
+  std::vector<double> diameter(s.n_elements());
+  for (int e = 0; e < s.n_elements(); ++e) {
+    const auto x = s.element_nodes(e);
+    subdivide<F, 5>(x, {}, {-1, -1}, {1, 1}, 0, far_points[e], e);
+    centre[e] = element::map<F, 3>(x, {0.0, 0.0});
+    for (int a = 0; a < 4; ++a)
+      for (int b = a + 1; b < 4; ++b) {
+        const Point3 d{x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
+        diameter[e] = std::max(diameter[e], std::sqrt(dot3(d, d)));
+      }
+  }
+  // Row i is accumulated in contiguous buffers and handed over once: scattered writes into
+  // column-major matrices would touch a new cache line per entry.
+  Eigen::RowVectorXd u_rankine(np), u_log(np), v_rankine(nq), v_log(nq);
+  for (int i = 0; i < nq; ++i) {
+    u_rankine.setZero();
+    u_log.setZero();
+    v_rankine.setZero();
+    v_log.setZero();
+    const Point3 p = s.collocation[i].x;
+    std::vector<Point3> image_sources;
+    if (model.free_surface_image || model.logarithm) image_sources.push_back({p[0], p[1], -p[2]});
+    if (std::isfinite(model.seabed_depth)) image_sources.push_back({p[0], p[1], -2 * model.seabed_depth - p[2]});
+    auto all_sources = image_sources;
+    all_sources.push_back(p);
+    for (int e = 0; e < s.n_elements(); ++e) {
+      auto accumulate = [&](const std::vector<quadrature::SurfaceQuadraturePoint<F>>& pts, bool direct,
+                            bool images) {
+        for (const auto& q : pts) {
+          auto t = singular_terms(model, p, q.x, q.unit_normal, direct);
+          if (!images) t.images = t.images_dn = t.log = t.log_dn = 0;
+          for (int a = 0; a < F::n_nodes; ++a) {
+            const double w = q.weight * q.shape[a];
+            u_rankine(s.elements[e][a]) += w * (t.direct_dn + t.images_dn);
+            u_log(s.elements[e][a]) += w * t.log_dn;
+            v_rankine(s.element_flux[e][a]) += w * (t.direct + t.images);
+            v_log(s.element_flux[e][a]) += w * t.log;
+          }
+        }
+      };
+      double distance = std::numeric_limits<double>::infinity();
+      for (const auto& src : all_sources) {
+        const Point3 d{centre[e][0] - src[0], centre[e][1] - src[1], centre[e][2] - src[2]};
+        distance = std::min(distance, std::sqrt(dot3(d, d)));
+      }
+      if (diameter[e] <= 0.75 * distance) {
+        accumulate(far_points[e], true, true);
+        continue;
+      }
+      const auto x = s.element_nodes(e);
+      std::array<double, 2> ref{};
+      std::vector<quadrature::SurfaceQuadraturePoint<F>> pts;
+      if (point_on_element(s, i, e, ref)) {
+        // 1/r by Duffy at p; its normal derivative vanishes on the planar element itself.
+        accumulate(quadrature::singular_surface_points<F, 8, 12>(x, ref, e), true, false);
+        if (!image_sources.empty()) {
+          subdivide<F>(x, image_sources, {-1, -1}, {1, 1}, 0, pts, e);
+          accumulate(pts, false, true);
+        }
+      } else {
+        subdivide<F>(x, all_sources, {-1, -1}, {1, 1}, 0, pts, e);
+        accumulate(pts, true, true);
+      }
+    }
+    row(i, u_rankine, u_log, v_rankine, v_log);
+  }
+}
+
+}  // namespace detail
+
 /// Integrates S over the surface: everything that does not change with the frequency.
 /// SmoothPoints is the Gauss order per direction used per frequency for G − S on each element.
 template <int SmoothPoints = 4, class F>
@@ -211,112 +328,25 @@ StaticOperators<F> static_operators(const BoundarySurface<F>& s, const SingularM
     for (int a = 0; a < F::n_nodes; ++a) op.collocation_shape(i, s.elements[c.element][a]) += n[a];
   }
 
-  op.gauss_points.resize(s.n_elements());
-  std::vector<Eigen::Triplet<double>> potential_entries, flux_entries;
+  detail::smooth_quadrature<SmoothPoints>(s, op);
   for (int e = 0; e < s.n_elements(); ++e) {
-    const auto x = s.element_nodes(e);
-    // With no sources `subdivide` does not split: a plain tensor Gauss rule.
-    detail::subdivide<F, SmoothPoints>(x, {}, {-1, -1}, {1, 1}, 0, op.gauss_points[e], e);
-    for (const auto& q : op.gauss_points[e]) {
-      const int k = op.n_gauss();
-      op.gauss_x.push_back(q.x[0]);
-      op.gauss_y.push_back(q.x[1]);
-      op.gauss_z.push_back(q.x[2]);
-      op.gauss_nx.push_back(q.unit_normal[0]);
-      op.gauss_ny.push_back(q.unit_normal[1]);
-      op.gauss_nz.push_back(q.unit_normal[2]);
-      for (int a = 0; a < F::n_nodes; ++a) {
-        potential_entries.emplace_back(s.elements[e][a], k, q.weight * q.shape[a]);
-        flux_entries.emplace_back(s.element_flux[e][a], k, q.weight * q.shape[a]);
-      }
-    }
     // W with 3 × 3 Gauss: exact for the biquartic products on flat (affine) elements.
     std::vector<quadrature::SurfaceQuadraturePoint<F>> pts;
-    detail::subdivide<F, 3>(x, {}, {-1, -1}, {1, 1}, 0, pts, e);
+    detail::subdivide<F, 3>(s.element_nodes(e), {}, {-1, -1}, {1, 1}, 0, pts, e);
     for (const auto& q : pts)
       for (int a = 0; a < F::n_nodes; ++a)
         for (int b = 0; b < F::n_nodes; ++b)
           op.W(s.elements[e][a], s.element_flux[e][b]) += q.weight * q.shape[a] * q.shape[b];
   }
-  op.shape_weight_potential.resize(np, op.n_gauss());
-  op.shape_weight_potential.setFromTriplets(potential_entries.begin(), potential_entries.end());
-  op.shape_weight_flux.resize(nq, op.n_gauss());
-  op.shape_weight_flux.setFromTriplets(flux_entries.begin(), flux_entries.end());
 
-  // Singular terms: per collocation point and element. Elements far from p and from its
-  // images (diameter ≤ 0.75 × distance, the criterion `subdivide` applies at its root) use a
-  // cached 5 × 5 Gauss rule; the others are subdivided or, if they hold p, get a Duffy rule.
-  std::vector<std::vector<quadrature::SurfaceQuadraturePoint<F>>> far_points(s.n_elements());
-  std::vector<Point3> centre(s.n_elements());
-  std::vector<double> diameter(s.n_elements());
-  for (int e = 0; e < s.n_elements(); ++e) {
-    const auto x = s.element_nodes(e);
-    detail::subdivide<F, 5>(x, {}, {-1, -1}, {1, 1}, 0, far_points[e], e);
-    centre[e] = element::map<F, 3>(x, {0.0, 0.0});
-    for (int a = 0; a < 4; ++a)
-      for (int b = a + 1; b < 4; ++b) {
-        const Point3 d{x[a][0] - x[b][0], x[a][1] - x[b][1], x[a][2] - x[b][2]};
-        diameter[e] = std::max(diameter[e], std::sqrt(detail::dot3(d, d)));
-      }
-  }
-  // Row i is accumulated in contiguous buffers and stored once: scattered writes into the
-  // column-major matrices would touch a new cache line per entry.
-  Eigen::RowVectorXd u_rankine(np), u_log(np), v_rankine(nq), v_log(nq);
-  for (int i = 0; i < nq; ++i) {
-    u_rankine.setZero();
-    u_log.setZero();
-    v_rankine.setZero();
-    v_log.setZero();
-    const Point3 p = s.collocation[i].x;
-    std::vector<Point3> image_sources;
-    if (model.free_surface_image || model.logarithm) image_sources.push_back({p[0], p[1], -p[2]});
-    if (std::isfinite(model.seabed_depth)) image_sources.push_back({p[0], p[1], -2 * model.seabed_depth - p[2]});
-    auto all_sources = image_sources;
-    all_sources.push_back(p);
-    for (int e = 0; e < s.n_elements(); ++e) {
-      auto accumulate = [&](const std::vector<quadrature::SurfaceQuadraturePoint<F>>& pts, bool direct,
-                            bool images) {
-        for (const auto& q : pts) {
-          auto t = detail::singular_terms(model, p, q.x, q.unit_normal, direct);
-          if (!images) t.images = t.images_dn = t.log = t.log_dn = 0;
-          for (int a = 0; a < F::n_nodes; ++a) {
-            const double w = q.weight * q.shape[a];
-            u_rankine(s.elements[e][a]) += w * (t.direct_dn + t.images_dn);
-            u_log(s.elements[e][a]) += w * t.log_dn;
-            v_rankine(s.element_flux[e][a]) += w * (t.direct + t.images);
-            v_log(s.element_flux[e][a]) += w * t.log;
-          }
-        }
-      };
-      double distance = std::numeric_limits<double>::infinity();
-      for (const auto& src : all_sources) {
-        const Point3 d{centre[e][0] - src[0], centre[e][1] - src[1], centre[e][2] - src[2]};
-        distance = std::min(distance, std::sqrt(detail::dot3(d, d)));
-      }
-      if (diameter[e] <= 0.75 * distance) {
-        accumulate(far_points[e], true, true);
-        continue;
-      }
-      const auto x = s.element_nodes(e);
-      std::array<double, 2> ref{};
-      std::vector<quadrature::SurfaceQuadraturePoint<F>> pts;
-      if (detail::point_on_element(s, i, e, ref)) {
-        // 1/r by Duffy at p; its normal derivative vanishes on the planar element itself.
-        accumulate(quadrature::singular_surface_points<F, 8, 12>(x, ref, e), true, false);
-        if (!image_sources.empty()) {
-          detail::subdivide<F>(x, image_sources, {-1, -1}, {1, 1}, 0, pts, e);
-          accumulate(pts, false, true);
-        }
-      } else {
-        detail::subdivide<F>(x, all_sources, {-1, -1}, {1, 1}, 0, pts, e);
-        accumulate(pts, true, true);
-      }
-    }
-    op.U_rankine.row(i) = u_rankine;
-    op.U_log.row(i) = u_log;
-    op.V_rankine.row(i) = v_rankine;
-    op.V_log.row(i) = v_log;
-  }
+  detail::singular_rows(s, model,
+                        [&](int i, const Eigen::RowVectorXd& u_rankine, const Eigen::RowVectorXd& u_log,
+                            const Eigen::RowVectorXd& v_rankine, const Eigen::RowVectorXd& v_log) {
+                          op.U_rankine.row(i) = u_rankine;
+                          op.U_log.row(i) = u_log;
+                          op.V_rankine.row(i) = v_rankine;
+                          op.V_log.row(i) = v_log;
+                        });
   return op;
 }
 
@@ -353,28 +383,20 @@ void green_at_gauss_points(const Green& g, std::span<const double> R, std::span<
 
 }  // namespace detail
 
-/// The wave part at one frequency. Per collocation point p_i: G at every gathered Gauss point at
-/// once (batch evaluator if the Green's function has one), the smooth remainder G − S and its
-/// normal derivative at each, stored for a block of collocation points as real (n_gauss × 2B)
-/// matrices (real and imaginary parts side by side); the element integrals are then the sparse
-/// products shape_weight · block, which give rows i0 … i0 + B of U and V.
-template <class F, class Green>
-FrequencyOperators frequency_operators(const BoundarySurface<F>& s, const StaticOperators<F>& op,
-                                       const Green& g, double nu)
-{
-  static_assert(green::GreenFunction<Green>, "frequency_operators: Green must model GreenFunction");
-  const int nq = s.n_flux(), np = s.n_potential(), ng = op.n_gauss();
-  CFEBI_REQUIRE(op.shape_weight_flux.rows() == nq && op.shape_weight_potential.rows() == np,
-                "the static operators (" << op.shape_weight_flux.rows() << " flux, " << op.shape_weight_potential.rows()
-                                         << " potential unknowns) belong to another surface (" << nq << ", " << np << ")");
-  const double log_coefficient = op.model.logarithm ? -2.0 * nu : 0.0;
-  FrequencyOperators f;
-  f.U = (two_pi * op.collocation_shape - op.U_rankine - log_coefficient * op.U_log).template cast<std::complex<double>>();
-  f.V = (-(op.V_rankine + log_coefficient * op.V_log)).template cast<std::complex<double>>();
+namespace detail {
 
-  using Block = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+/// The smooth remainder G − S at one frequency, a block of collocation points i0 … i0 + nb − 1
+/// at a time: calls block(i0, nb, v, u) with v (n_flux × 2nb) and u (n_potential × 2nb) holding
+/// ∫ (G − S)(p_i, q) M_j dS and ∫ N_j ∂(G − S)(p_i, q)/∂n_q dS, real and imaginary parts of
+/// point i0 + b in columns 2b and 2b + 1 (see frequency_operators).
+template <class F, class Green, class Block>
+void smooth_blocks(const BoundarySurface<F>& s, const StaticOperators<F>& op, const Green& g,
+                   double log_coefficient, Block&& block)
+{
+  const int nq = s.n_flux(), ng = op.n_gauss();
+  using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   constexpr int block_rows = 16;  // collocation points per sparse product
-  Block smooth_block(ng, 2 * block_rows), smooth_dn_block(ng, 2 * block_rows);
+  Rows smooth_block(ng, 2 * block_rows), smooth_dn_block(ng, 2 * block_rows);
   std::vector<double> R(ng), z(ng);
   std::vector<green::GreenValue<double>> gv(ng);
   const std::span<const double> zeta(op.gauss_z);
@@ -387,11 +409,11 @@ FrequencyOperators frequency_operators(const BoundarySurface<F>& s, const Static
         R[k] = std::sqrt(dx * dx + dy * dy);
         z[k] = p[2];
       }
-      detail::green_at_gauss_points(g, R, z, zeta, gv);
+      green_at_gauss_points(g, R, z, zeta, gv);
       for (int k = 0; k < ng; ++k) {
         const Point3 q{op.gauss_x[k], op.gauss_y[k], op.gauss_z[k]};
         const Point3 n{op.gauss_nx[k], op.gauss_ny[k], op.gauss_nz[k]};
-        const auto t = detail::singular_terms(op.model, p, q, n, true);
+        const auto t = singular_terms(op.model, p, q, n, true);
         const std::complex<double> smooth = gv[k].value - (t.direct + t.images + log_coefficient * t.log);
         // ∂R/∂n_q = −(p − q)_h · n_h / R
         const double dR_dn = R[k] > 0 ? -((p[0] - q[0]) * n[0] + (p[1] - q[1]) * n[1]) / R[k] : 0.0;
@@ -405,11 +427,37 @@ FrequencyOperators frequency_operators(const BoundarySurface<F>& s, const Static
     }
     const Eigen::MatrixXd v = op.shape_weight_flux * smooth_block.leftCols(2 * nb);          // nq × 2nb
     const Eigen::MatrixXd u = op.shape_weight_potential * smooth_dn_block.leftCols(2 * nb);  // np × 2nb
-    for (int j = 0; j < nq; ++j)
-      for (int b = 0; b < nb; ++b) f.V(i0 + b, j) -= std::complex<double>(v(j, 2 * b), v(j, 2 * b + 1));
-    for (int j = 0; j < np; ++j)
-      for (int b = 0; b < nb; ++b) f.U(i0 + b, j) -= std::complex<double>(u(j, 2 * b), u(j, 2 * b + 1));
+    block(i0, nb, v, u);
   }
+}
+
+}  // namespace detail
+
+/// The wave part at one frequency. Per collocation point p_i: G at every gathered Gauss point at
+/// once (batch evaluator if the Green's function has one), the smooth remainder G − S and its
+/// normal derivative at each, stored for a block of collocation points as real (n_gauss × 2B)
+/// matrices (real and imaginary parts side by side); the element integrals are then the sparse
+/// products shape_weight · block, which give rows i0 … i0 + B of U and V.
+template <class F, class Green>
+FrequencyOperators frequency_operators(const BoundarySurface<F>& s, const StaticOperators<F>& op,
+                                       const Green& g, double nu)
+{
+  static_assert(green::GreenFunction<Green>, "frequency_operators: Green must model GreenFunction");
+  const int nq = s.n_flux(), np = s.n_potential();
+  CFEBI_REQUIRE(op.shape_weight_flux.rows() == nq && op.shape_weight_potential.rows() == np,
+                "the static operators (" << op.shape_weight_flux.rows() << " flux, " << op.shape_weight_potential.rows()
+                                         << " potential unknowns) belong to another surface (" << nq << ", " << np << ")");
+  const double log_coefficient = op.model.logarithm ? -2.0 * nu : 0.0;
+  FrequencyOperators f;
+  f.U = (two_pi * op.collocation_shape - op.U_rankine - log_coefficient * op.U_log).template cast<std::complex<double>>();
+  f.V = (-(op.V_rankine + log_coefficient * op.V_log)).template cast<std::complex<double>>();
+  detail::smooth_blocks(s, op, g, log_coefficient,
+                        [&](int i0, int nb, const Eigen::MatrixXd& v, const Eigen::MatrixXd& u) {
+                          for (int j = 0; j < nq; ++j)
+                            for (int b = 0; b < nb; ++b) f.V(i0 + b, j) -= std::complex<double>(v(j, 2 * b), v(j, 2 * b + 1));
+                          for (int j = 0; j < np; ++j)
+                            for (int b = 0; b < nb; ++b) f.U(i0 + b, j) -= std::complex<double>(u(j, 2 * b), u(j, 2 * b + 1));
+                        });
   return f;
 }
 
@@ -425,6 +473,65 @@ template <class F>
 Eigen::MatrixXcd coupling_block(const StaticOperators<F>& op, const FrequencyOperators& f)
 {
   return -(op.W.template cast<std::complex<double>>() * dirichlet_to_neumann(f));
+}
+
+/// q = V⁻¹ U Φ for the columns of Φ (n_potential × m) at one frequency, when the operators are
+/// used once (a DtN check: bie::dtn_errors). The same integrals as static_operators,
+/// frequency_operators and dirichlet_to_neumann (agreement to round-off), but U is applied to Φ
+/// row by row as it is integrated — U, W and V⁻¹ U are never formed, and nothing is kept for
+/// another frequency — and V is assembled once, complex, and LU-factorised in place. Memory
+/// ≈ 16 n_flux² bytes (V) against ≈ 80 n_flux² for the three steps; time: G at every
+/// (collocation point, Gauss point) pair, the singular rows, and one LU (≈ 8/3 n_flux³ flops).
+template <int SmoothPoints = 4, class F, class Green>
+Eigen::MatrixXcd apply_dirichlet_to_neumann(const BoundarySurface<F>& s, const SingularModel& model, const Green& g,
+                                            double nu, const Eigen::MatrixXcd& phi)
+{
+  static_assert(green::GreenFunction<Green>, "apply_dirichlet_to_neumann: Green must model GreenFunction");
+  const int nq = s.n_flux(), np = s.n_potential();
+  const auto m = phi.cols();
+  CFEBI_REQUIRE(phi.rows() == np, "apply_dirichlet_to_neumann: the potentials have " << phi.rows()
+                                      << " rows, the surface has " << np << " potential unknowns");
+  CFEBI_REQUIRE(m >= 1, "apply_dirichlet_to_neumann: no potentials to map");
+  const double log_coefficient = model.logarithm ? -2.0 * nu : 0.0;
+  const Eigen::MatrixXd phi_re = phi.real(), phi_im = phi.imag();
+  Eigen::MatrixXd u_phi_re(nq, m), u_phi_im(nq, m);
+  Eigen::MatrixXcd V(nq, nq);
+
+  // Singular part, row by row: U's row as frequency_operators forms it, applied to Φ at once.
+  Eigen::RowVectorXd shape = Eigen::RowVectorXd::Zero(np), u_row(np);
+  detail::singular_rows(s, model,
+                        [&](int i, const Eigen::RowVectorXd& u_rankine, const Eigen::RowVectorXd& u_log,
+                            const Eigen::RowVectorXd& v_rankine, const Eigen::RowVectorXd& v_log) {
+                          const auto& c = s.collocation[i];
+                          const auto n = F::shape(c.reference);
+                          for (int a = 0; a < F::n_nodes; ++a) shape(s.elements[c.element][a]) += n[a];
+                          u_row = two_pi * shape - u_rankine - log_coefficient * u_log;
+                          for (int a = 0; a < F::n_nodes; ++a) shape(s.elements[c.element][a]) = 0;
+                          u_phi_re.row(i).noalias() = u_row * phi_re;
+                          u_phi_im.row(i).noalias() = u_row * phi_im;
+                          V.row(i) = (-(v_rankine + log_coefficient * v_log)).template cast<std::complex<double>>();
+                        });
+
+  // Smooth part, a block of rows at a time: (U_smooth Φ)(i0 + b, :) = Σ_j u_b(j) Φ(j, :).
+  StaticOperators<F> quadrature;
+  quadrature.model = model;
+  detail::smooth_quadrature<SmoothPoints>(s, quadrature);
+  detail::smooth_blocks(s, quadrature, g, log_coefficient,
+                        [&](int i0, int nb, const Eigen::MatrixXd& v, const Eigen::MatrixXd& u) {
+                          for (int j = 0; j < nq; ++j)
+                            for (int b = 0; b < nb; ++b) V(i0 + b, j) -= std::complex<double>(v(j, 2 * b), v(j, 2 * b + 1));
+                          const Eigen::MatrixXd ut_re = u.transpose() * phi_re, ut_im = u.transpose() * phi_im;  // 2nb × m
+                          for (int b = 0; b < nb; ++b) {
+                            u_phi_re.row(i0 + b) -= ut_re.row(2 * b) - ut_im.row(2 * b + 1);
+                            u_phi_im.row(i0 + b) -= ut_im.row(2 * b) + ut_re.row(2 * b + 1);
+                          }
+                        });
+
+  Eigen::MatrixXcd rhs(nq, m);
+  rhs.real() = u_phi_re;
+  rhs.imag() = u_phi_im;
+  const Eigen::PartialPivLU<Eigen::Ref<Eigen::MatrixXcd>> lu(V);  // in place: V holds the factors
+  return lu.solve(rhs);
 }
 
 }  // namespace cfebi::bie

@@ -2,7 +2,9 @@
 /// \file
 /// Exact exterior solutions and the DtN error measure used to verify the integral equation on
 /// S_J (validation ladder rung 3, docs/validation.md): impose φ on S_J, compute q = V⁻¹ U φ,
-/// compare with the exact ∂φ/∂n in the continuous relative L2 norm on S_J.
+/// compare with the exact ∂φ/∂n in the continuous relative L2 norm on S_J. dtn_errors checks
+/// several exact solutions with one assembly and one LU of V (the cost of a finer level: the
+/// Green's function at n_flux × n_gauss pairs and a dense LU of n_flux², no U, W or V⁻¹ U).
 ///
 /// - CylindricalWave: Z(z) B_n(κR) e^{inθ} about a vertical axis, with Z = cosh k(z+d)/cosh kd
 ///   and B = H_n⁽¹⁾ (propagating; e^{kz} in deep water) or Z = cos k_m(z+d) and B = K_n
@@ -12,11 +14,14 @@
 /// The closed forms use the C++ standard library's Bessel functions, independent of
 /// cfebi::special.
 
+#include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/operators.hpp>
+#include <cfebi/core/error.hpp>
 
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <vector>
 
 namespace cfebi::bie {
 
@@ -113,17 +118,35 @@ struct DtnError {
   double relative_error = 0;
 };
 
-/// Meshes the box with elements of size ≤ h, applies the DtN map to the exact φ at the nodes
-/// and measures the flux error.
+/// Meshes the box with elements of size ≤ h once, applies the DtN map to the exact φ of every
+/// solution in `exacts` at the nodes (one assembly of V, one LU, all solutions as right-hand
+/// sides: apply_dirichlet_to_neumann, which never forms U, W or V⁻¹ U) and measures each flux
+/// error. Result i belongs to exacts[i].
+template <class F, class Green, class Exact>
+std::vector<DtnError> dtn_errors(const Box& box, double h, const Green& g, double nu, const std::vector<Exact>& exacts)
+{
+  CFEBI_REQUIRE(!exacts.empty(), "dtn_errors: no exact solutions given");
+  const auto s = box_surface<F>(box, h);
+  const int np = s.n_potential();
+  const auto m = static_cast<Eigen::Index>(exacts.size());
+  Eigen::MatrixXcd phi(np, m);
+  for (Eigen::Index c = 0; c < m; ++c)
+    for (int j = 0; j < np; ++j) phi(j, c) = exacts[static_cast<std::size_t>(c)].value(s.nodes[j]);
+  const Eigen::MatrixXcd q = apply_dirichlet_to_neumann(s, singular_model(g), g, nu, phi);
+  StaticOperators<F> quadrature;  // the regular Gauss points for the error integral only
+  detail::smooth_quadrature<4>(s, quadrature);
+  std::vector<DtnError> result;
+  for (Eigen::Index c = 0; c < m; ++c)
+    result.push_back({h, np, s.n_flux(),
+                      flux_relative_error(s, quadrature, Eigen::VectorXcd(q.col(c)), exacts[static_cast<std::size_t>(c)])});
+  return result;
+}
+
+/// The same for one exact solution.
 template <class F, class Green, class Exact>
 DtnError dtn_error(const Box& box, double h, const Green& g, double nu, const Exact& exact)
 {
-  const auto s = box_surface<F>(box, h);
-  const auto op = static_operators(s, singular_model(g));
-  const auto f = frequency_operators(s, op, g, nu);
-  Eigen::VectorXcd phi(s.n_potential());
-  for (int j = 0; j < s.n_potential(); ++j) phi(j) = exact.value(s.nodes[j]);
-  return {h, s.n_potential(), s.n_flux(), flux_relative_error(s, op, dirichlet_to_neumann(f) * phi, exact)};
+  return dtn_errors<F>(box, h, g, nu, std::vector<Exact>{exact}).front();
 }
 
 }  // namespace cfebi::bie
