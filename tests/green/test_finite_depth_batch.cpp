@@ -6,6 +6,8 @@
 #include <support/tolerance.hpp>
 
 #include <algorithm>
+#include <array>
+#include <complex>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -89,6 +91,74 @@ TEST_CASE("FiniteDepthGreen batched integral-form node sum equals the scalar sum
       CHECK(std::abs(out[p].d_dR - ref.d_dR) <= 1e-13 * sg + ulp * std::abs(s.d_dR));
       CHECK(std::abs(out[p].d_dz - ref.d_dz) <= 1e-13 * sg + ulp * std::abs(s.d_dz));
       CHECK(std::abs(out[p].d_dzeta - ref.d_dzeta) <= 1e-13 * sg + ulp * std::abs(s.d_dzeta));
+    }
+  }
+}
+
+TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by point (" CFEBI_SIMD_LABEL ")",
+          "[green][accuracy]" CFEBI_SIMD_TAG)
+{
+  // evaluate_many sums a table on all lanes of a batch at once when they share its cell and point
+  // by point otherwise; both kinds of batch occur here: runs of close points (one cell) and a
+  // scattered sweep (cells differ, rings of the F, m table around X = Y = 0 included), with points
+  // beyond the tables (series, integral form) in between and a partial last batch.
+  constexpr std::size_t W = cfebi::simd::width<>;
+  for (auto [nu, d] : {std::pair{1e-3, 1.0}, {1.0, 5.0}, {3.0, 0.25}, {16.0, 1.0}}) {
+    const FiniteDepthGreen g(nu, d);
+    REQUIRE(g.tabulated_distance() == d);
+    std::vector<double> R, z, zeta;
+    for (int run = 0; run < 12; ++run)  // 12 runs of 2W close points
+      for (std::size_t i = 0; i < 2 * W; ++i) {
+        R.push_back(d * (0.07 * run + 0.001 * i));
+        z.push_back(-d * (0.05 + 0.07 * run));
+        zeta.push_back(-d * (0.3 + 0.0007 * i));
+      }
+    for (int i = 0; i < 300; ++i) {  // scattered, with both boundaries and R = 0
+      const double r = i % 7 == 0 ? 0.0 : d * std::pow(10.0, -6.0 + 6.0 * ((i * 37) % 101) / 100.0);
+      const double zi = -d * ((i * 13) % 9) / 8.0, zetai = -d * ((i * 5) % 9) / 8.0;
+      if (r == 0.0 && zi == zetai) continue;
+      R.push_back(i % 11 == 5 ? 1.5 * d : r);  // some beyond the tables
+      z.push_back(zi);
+      zeta.push_back(zetai);
+    }
+    R.push_back(0.99 * d), z.push_back(-0.5 * d), zeta.push_back(0.0);  // a partial last batch
+    std::vector<GreenValue<double>> out(R.size());
+    cfebi::green::evaluate_many(g, R, z, zeta, out);
+    std::size_t n_tabulated = 0;
+    for (std::size_t p = 0; p < R.size(); ++p) {
+      n_tabulated += R[p] <= d;
+      const GreenValue<double> ref = g.evaluate(R[p], z[p], zeta[p]);
+      const GreenValue<double> s = g.singular(R[p], z[p], zeta[p]);
+      INFO("nu = " << nu << " d = " << d << " R = " << R[p] << " z = " << z[p] << " zeta = " << zeta[p]);
+      // the table sums in another order, batch vs scalar log/exp (a few ulp), the same S:
+      // 1e-13 of the bar's scale of G − S + 8 ulp of |S|
+      const double sv = std::max({std::abs(ref.value - s.value), nu, 1.0 / d});
+      const double sg = std::max({std::abs(ref.d_dR - s.d_dR), std::abs(ref.d_dz - s.d_dz),
+                                  std::abs(ref.d_dzeta - s.d_dzeta), nu * nu, 1.0 / (d * d)});
+      const double ulp = 8.0 * 2.2e-16;
+      CHECK(std::abs(out[p].value - ref.value) <= 1e-13 * sv + ulp * std::abs(s.value));
+      CHECK(std::abs(out[p].d_dR - ref.d_dR) <= 1e-13 * sg + ulp * std::abs(s.d_dR));
+      CHECK(std::abs(out[p].d_dz - ref.d_dz) <= 1e-13 * sg + ulp * std::abs(s.d_dz));
+      CHECK(std::abs(out[p].d_dzeta - ref.d_dzeta) <= 1e-13 * sg + ulp * std::abs(s.d_dzeta));
+    }
+    CHECK(n_tabulated > R.size() / 2);
+    // the smooth part G − S on lanes (detail API) against FiniteDepthGreen::smooth
+    const cfebi::green::detail::FiniteDepthTable& table = *g.table();
+    for (std::size_t p0 = 0; p0 + W <= 2 * W * 12; p0 += W) {
+      std::array<std::array<double, W>, 8> res{};
+      const cfebi::green::detail::GreenArrays arrays{res[0].data(), res[1].data(), res[2].data(), res[3].data(),
+                                                     res[4].data(), res[5].data(), res[6].data(), res[7].data()};
+      table.evaluate_lanes<cfebi::simd::DefaultArch, false>(R.data() + p0, z.data() + p0, zeta.data() + p0, arrays);
+      for (std::size_t i = 0; i < W; ++i) {
+        const GreenValue<double> ref = g.smooth(R[p0 + i], z[p0 + i], zeta[p0 + i]);
+        const double sv = std::max({std::abs(ref.value), nu, 1.0 / d});
+        const double sg = std::max({std::abs(ref.d_dR), std::abs(ref.d_dz), std::abs(ref.d_dzeta), nu * nu, 1.0 / (d * d)});
+        INFO("smooth: nu = " << nu << " R = " << R[p0 + i] << " z = " << z[p0 + i] << " zeta = " << zeta[p0 + i]);
+        CHECK(std::abs(std::complex<double>(res[0][i], res[1][i]) - ref.value) <= 1e-13 * sv);
+        CHECK(std::abs(std::complex<double>(res[2][i], res[3][i]) - ref.d_dR) <= 1e-13 * sg);
+        CHECK(std::abs(std::complex<double>(res[4][i], res[5][i]) - ref.d_dz) <= 1e-13 * sg);
+        CHECK(std::abs(std::complex<double>(res[6][i], res[7][i]) - ref.d_dzeta) <= 1e-13 * sg);
+      }
     }
   }
 }

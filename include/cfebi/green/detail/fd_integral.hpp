@@ -238,6 +238,10 @@ class FiniteDepthIntegral {
 
   std::size_t n_nodes() const noexcept { return soa_[0].size(); }
 
+  /// g_k = (k + ν)/D'(k), the coefficient of the pole at k: Im G = π g_k (e^{−(4d+s)k} + e^{sk} +
+  /// e^{−(2d−Z)k} + e^{−(2d+Z)k}) J0(kR), s = z + ζ, Z = z − ζ (as in q_with).
+  double pole_coefficient() const noexcept { return g_k_; }
+
  private:
   void add_node(double t, double w)
   {
