@@ -5,9 +5,10 @@
 //
 // Cases: the floating hemisphere (a = 1, deep water) at level 1 in the box 1.25 (≤ 0.43 % from
 // Hulme) and at level 2 in the box 1.6 (≤ 0.075 %), docs/validation.md §6; the truncated
-// cylinder (a = 1, draft 1, depth 3, automatic box, edge grading 3; tests/coupled/
-// test_truncated_cylinder.cpp) at levels 1 and 2. Loads: the 6 rigid-mode radiation loads
-// plus 2 more columns (as for 2 headings).
+// cylinder (a = 1, draft 1, depth 3, automatic box; tests/coupled/test_truncated_cylinder.cpp)
+// at level 1 with edge grading 4 (≤ 0.36 %: the 1 % mesh), level 1 with edge grading 16
+// (≤ 0.071 %: the 0.1 % mesh) and level 2 with edge grading 4. Loads: the 6 rigid-mode
+// radiation loads plus 2 more columns (as for 2 headings).
 //
 //   ./bench_coupled --benchmark_filter='_l1'            (level 2 takes minutes: K2 is slow)
 //
@@ -27,6 +28,7 @@
 
 #include <map>
 #include <memory>
+#include <iterator>
 #include <string>
 
 namespace {
@@ -35,31 +37,43 @@ using namespace cfebi;
 using System = hydro::CoupledSystem<element::Hex20>;
 using hydro::SolveStrategy;
 
+// The meshes: name, body, level, and the box half-width (hemisphere) or edge grading (cylinder).
+struct Spec {
+  const char* name;
+  bool hemisphere;
+  int level;
+  double box_or_grading;
+};
+constexpr Spec specs[] = {{"hemisphere_l1", true, 1, 1.25},
+                          {"hemisphere_l2", true, 2, 1.6},
+                          {"cylinder_l1", false, 1, 4.0},
+                          {"cylinder_l1_g16", false, 1, 16.0},
+                          {"cylinder_l2", false, 2, 4.0}};
+
 struct Case {
   bool hemisphere = true;
-  int level = 1;
   double nu = 1.0;  // ka (a = 1): clear of the box's irregular frequencies in both boxes
   mesh::BodyMesh<element::Hex20> body;
   Eigen::MatrixXcd loads;
 };
 
-const Case& get_case(bool hemisphere, int level)
+const Case& get_case(int spec)
 {
-  static std::map<std::pair<bool, int>, std::unique_ptr<Case>> cache;
-  auto& p = cache[{hemisphere, level}];
+  static std::map<int, std::unique_ptr<Case>> cache;
+  auto& p = cache[spec];
   if (!p) {
+    const Spec& m = specs[spec];
     p = std::make_unique<Case>();
-    p->hemisphere = hemisphere;
-    p->level = level;
+    p->hemisphere = m.hemisphere;
     mesh::ShapeOptions o;
-    o.level = level;
-    if (hemisphere) {
-      const double b = level == 1 ? 1.25 : 1.6;
+    o.level = m.level;
+    if (m.hemisphere) {
+      const double b = m.box_or_grading;
       o.box = {b, b, b};
       p->body = mesh::hemisphere<element::Hex20>(1.0, o);
     } else {
       o.water_depth = 3.0;
-      o.edge_grading = 3.0;
+      o.edge_grading = m.box_or_grading;
       p->nu = 0.5;
       p->body = mesh::truncated_cylinder<element::Hex20>(1.0, 1.0, o);
     }
@@ -106,9 +120,9 @@ void sizes(benchmark::State& state, const Case& c, const System& s)
   state.counters["S_J"] = s.surface().n_potential();
 }
 
-void setup(benchmark::State& state, bool hemisphere, int level, SolveStrategy strategy)
+void setup(benchmark::State& state, int spec, SolveStrategy strategy)
 {
-  const Case& c = get_case(hemisphere, level);
+  const Case& c = get_case(spec);
   for (auto _ : state) {
     with_green(c, c.nu, [&](const auto& g) {
       const System s(c.body.mesh, bie::singular_model(g), strategy);
@@ -126,9 +140,9 @@ void setup(benchmark::State& state, bool hemisphere, int level, SolveStrategy st
   }
 }
 
-void coupling(benchmark::State& state, bool hemisphere, int level)
+void coupling(benchmark::State& state, int spec)
 {
-  const Case& c = get_case(hemisphere, level);
+  const Case& c = get_case(spec);
   const System& s = get_system(c);
   for (auto _ : state)
     with_green(c, c.nu, [&](const auto& g) {
@@ -138,9 +152,9 @@ void coupling(benchmark::State& state, bool hemisphere, int level)
   sizes(state, c, s);
 }
 
-void solve(benchmark::State& state, bool hemisphere, int level, SolveStrategy strategy)
+void solve(benchmark::State& state, int spec, SolveStrategy strategy)
 {
-  const Case& c = get_case(hemisphere, level);
+  const Case& c = get_case(spec);
   const System& s = get_system(c);
   const Eigen::MatrixXcd& k2 = get_k2(c);
   hydro::SolveProfile p;
@@ -155,9 +169,9 @@ void solve(benchmark::State& state, bool hemisphere, int level, SolveStrategy st
 
 // What retaining S_J alone (condensing the free-surface elements at every frequency) could at
 // most save: the dense complex LU of |S_J| instead of |S_F ∪ S_J| unknowns (8 right-hand sides).
-void dense_lu(benchmark::State& state, bool hemisphere, int level, bool jump_only)
+void dense_lu(benchmark::State& state, int spec, bool jump_only)
 {
-  const Case& c = get_case(hemisphere, level);
+  const Case& c = get_case(spec);
   const System& s = get_system(c);
   const int n = jump_only ? s.surface().n_potential() : s.condensation_info().retained;
   const Eigen::MatrixXcd a = Eigen::MatrixXcd::Random(n, n) + 2.0 * n * Eigen::MatrixXcd::Identity(n, n);
@@ -171,9 +185,9 @@ void dense_lu(benchmark::State& state, bool hemisphere, int level, bool jump_onl
 }
 
 // Setup plus N frequencies ν = nu (1 + 0.01 i), each with its K2 and solve.
-void sweep(benchmark::State& state, bool hemisphere, int level, SolveStrategy strategy)
+void sweep(benchmark::State& state, int spec, SolveStrategy strategy)
 {
-  const Case& c = get_case(hemisphere, level);
+  const Case& c = get_case(spec);
   const int n = static_cast<int>(state.range(0));
   for (auto _ : state)
     with_green(c, c.nu, [&](const auto& g0) {
@@ -192,30 +206,29 @@ void sweep(benchmark::State& state, bool hemisphere, int level, SolveStrategy st
 
 void register_all()
 {
-  for (const bool hemisphere : {true, false})
-    for (const int level : {1, 2}) {
-      const std::string name = std::string(hemisphere ? "hemisphere" : "cylinder") + "_l" + std::to_string(level);
-      auto reg = [&](const std::string& what, auto&& f) {
-        benchmark::RegisterBenchmark(("coupled_" + what + "_" + name).c_str(), f)
-            ->Iterations(1)
-            ->Unit(benchmark::kSecond)
-            ->UseRealTime();
-      };
-      reg("setup_frontal", [=](benchmark::State& s) { setup(s, hemisphere, level, SolveStrategy::frontal); });
-      reg("setup_splu", [=](benchmark::State& s) { setup(s, hemisphere, level, SolveStrategy::sparse_lu); });
-      reg("k2", [=](benchmark::State& s) { coupling(s, hemisphere, level); });
-      reg("solve_frontal", [=](benchmark::State& s) { solve(s, hemisphere, level, SolveStrategy::frontal); });
-      reg("solve_splu", [=](benchmark::State& s) { solve(s, hemisphere, level, SolveStrategy::sparse_lu); });
-      reg("dense_lu_retained", [=](benchmark::State& s) { dense_lu(s, hemisphere, level, false); });
-      reg("dense_lu_sj", [=](benchmark::State& s) { dense_lu(s, hemisphere, level, true); });
-      for (const int n : {1, 4})
-        benchmark::RegisterBenchmark(("coupled_sweep_frontal_" + name).c_str(),
-                                     [=](benchmark::State& s) { sweep(s, hemisphere, level, SolveStrategy::frontal); })
-            ->Arg(n)
-            ->Iterations(1)
-            ->Unit(benchmark::kSecond)
-            ->UseRealTime();
-    }
+  for (int spec = 0; spec < static_cast<int>(std::size(specs)); ++spec) {
+    const std::string name = specs[spec].name;
+    auto reg = [&](const std::string& what, auto&& f) {
+      benchmark::RegisterBenchmark(("coupled_" + what + "_" + name).c_str(), f)
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond)
+          ->UseRealTime();
+    };
+    reg("setup_frontal", [=](benchmark::State& s) { setup(s, spec, SolveStrategy::frontal); });
+    reg("setup_splu", [=](benchmark::State& s) { setup(s, spec, SolveStrategy::sparse_lu); });
+    reg("k2", [=](benchmark::State& s) { coupling(s, spec); });
+    reg("solve_frontal", [=](benchmark::State& s) { solve(s, spec, SolveStrategy::frontal); });
+    reg("solve_splu", [=](benchmark::State& s) { solve(s, spec, SolveStrategy::sparse_lu); });
+    reg("dense_lu_retained", [=](benchmark::State& s) { dense_lu(s, spec, false); });
+    reg("dense_lu_sj", [=](benchmark::State& s) { dense_lu(s, spec, true); });
+    for (const int n : {1, 4})
+      benchmark::RegisterBenchmark(("coupled_sweep_frontal_" + name).c_str(),
+                                   [=](benchmark::State& s) { sweep(s, spec, SolveStrategy::frontal); })
+          ->Arg(n)
+          ->Iterations(1)
+          ->Unit(benchmark::kSecond)
+          ->UseRealTime();
+  }
 }
 
 }  // namespace
