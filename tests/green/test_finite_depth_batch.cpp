@@ -98,10 +98,11 @@ TEST_CASE("FiniteDepthGreen batched integral-form node sum equals the scalar sum
 TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by point (" CFEBI_SIMD_LABEL ")",
           "[green][accuracy]" CFEBI_SIMD_TAG)
 {
-  // evaluate_many sums a table on all lanes of a batch at once when they share its cell and point
-  // by point otherwise; both kinds of batch occur here: runs of close points (one cell) and a
-  // scattered sweep (cells differ, rings of the F, m table around X = Y = 0 included), with points
-  // beyond the tables (series, integral form) in between and a partial last batch.
+  // evaluate_many sums a table on all lanes of a batch at once, once for each of at most three
+  // distinct cells among the lanes, and point by point otherwise; all kinds of batch occur here:
+  // runs of close points (one cell), runs in two or three cells, and a scattered sweep (many
+  // cells, rings of the F, m table around X = Y = 0 included), with points beyond the tables
+  // (series, integral form) in between and a partial last batch.
   constexpr std::size_t W = cfebi::simd::width<>;
   for (auto [nu, d] : {std::pair{1e-3, 1.0}, {1.0, 5.0}, {3.0, 0.25}, {16.0, 1.0}}) {
     const FiniteDepthGreen g(nu, d);
@@ -112,6 +113,12 @@ TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by
         R.push_back(d * (0.07 * run + 0.001 * i));
         z.push_back(-d * (0.05 + 0.07 * run));
         zeta.push_back(-d * (0.3 + 0.0007 * i));
+      }
+    for (int run = 0; run < 6; ++run)  // runs of 2W points in two or three cells of each table
+      for (std::size_t i = 0; i < 2 * W; ++i) {
+        R.push_back(d * (0.1 + 0.15 * run + 0.3 * (i % 3 == 2)));
+        z.push_back(-d * 0.1 * run);
+        zeta.push_back(-d * (i % 2 == 0 ? 0.2 : 0.7));
       }
     for (int i = 0; i < 300; ++i) {  // scattered, with both boundaries and R = 0
       const double r = i % 7 == 0 ? 0.0 : d * std::pow(10.0, -6.0 + 6.0 * ((i * 37) % 101) / 100.0);
@@ -144,7 +151,7 @@ TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by
     CHECK(n_tabulated > R.size() / 2);
     // the smooth part G − S on lanes (detail API) against FiniteDepthGreen::smooth
     const cfebi::green::detail::FiniteDepthTable& table = *g.table();
-    for (std::size_t p0 = 0; p0 + W <= 2 * W * 12; p0 += W) {
+    for (std::size_t p0 = 0; p0 + W <= 2 * W * 18; p0 += W) {
       std::array<std::array<double, W>, 8> res{};
       const cfebi::green::detail::GreenArrays arrays{res[0].data(), res[1].data(), res[2].data(), res[3].data(),
                                                      res[4].data(), res[5].data(), res[6].data(), res[7].data()};

@@ -269,43 +269,6 @@ class DeepWaveTable {
     cells_.sums(p, X, Y, out);
   }
 
-  /// F and m at width<Arch> points at once if they all lie in one patch (ring or cell; returns
-  /// false, out untouched, otherwise, or at ρ = 0).
-  template <class Arch>
-  [[gnu::always_inline]] inline bool lanes(const simd::Batch<Arch>& X, const simd::Batch<Arch>& Y,
-                                           const simd::Batch<Arch>& rho, simd::Batch<Arch> out[2]) const
-  {
-    using B = simd::Batch<Arch>;
-    constexpr std::size_t W = simd::width<Arch>;
-    alignas(64) double xs[W], ys[W], rs[W];
-    X.store_aligned(xs), Y.store_aligned(ys), rho.store_aligned(rs);
-    const int id = patch_id(xs[0], ys[0], rs[0]);
-    if (id < 0) return false;
-    for (std::size_t i = 1; i < W; ++i)
-      if (patch_id(xs[i], ys[i], rs[i]) != id) return false;
-    if (id < n_rings) {
-      const int j = id;
-      if (!ring_ready_[j].load(std::memory_order_acquire)) fit_ring(j);
-      const B inv = B(1.0) / rho;
-      rings_.template lanes<Arch>(static_cast<std::size_t>(j), xsimd::max(rho, B(0.5 * ring_hi_[j])), Y * inv, out);
-      out[1] *= X * inv;
-    } else {
-      const int p = id - n_rings;
-      if (!cell_ready_[p].load(std::memory_order_acquire)) fit_cell(p % nx, p / nx);
-      cells_.template lanes<Arch>(static_cast<std::size_t>(p), X, Y, out);
-    }
-    return true;
-  }
-
-  static const DeepWaveTable& instance()
-  {
-    static const DeepWaveTable table;
-    return table;
-  }
-
- private:
-  static constexpr double ln2 = 0.69314718055994530942;
-
   /// The patch of sums/lanes: ring j (0 ≤ j < n_rings), cell n_rings + p, or −1 at ρ = 0.
   static int patch_id(double X, double Y, double rho) noexcept
   {
@@ -317,6 +280,34 @@ class DeepWaveTable {
     const int ix = std::min(static_cast<int>(X / cell), nx - 1), iy = std::min(static_cast<int>(Y / cell), ny - 1);
     return n_rings + iy * nx + ix;
   }
+
+  /// F and m at width<Arch> points at once, all in patch id ≥ 0 (patch_id).
+  template <class Arch>
+  [[gnu::always_inline]] inline void lanes(int id, const simd::Batch<Arch>& X, const simd::Batch<Arch>& Y,
+                                           const simd::Batch<Arch>& rho, simd::Batch<Arch> out[2]) const
+  {
+    using B = simd::Batch<Arch>;
+    if (id < n_rings) {
+      const int j = id;
+      if (!ring_ready_[j].load(std::memory_order_acquire)) fit_ring(j);
+      const B inv = B(1.0) / rho;
+      rings_.template lanes<Arch>(static_cast<std::size_t>(j), xsimd::max(rho, B(0.5 * ring_hi_[j])), Y * inv, out);
+      out[1] *= X * inv;
+    } else {
+      const int p = id - n_rings;
+      if (!cell_ready_[p].load(std::memory_order_acquire)) fit_cell(p % nx, p / nx);
+      cells_.template lanes<Arch>(static_cast<std::size_t>(p), X, Y, out);
+    }
+  }
+
+  static const DeepWaveTable& instance()
+  {
+    static const DeepWaveTable table;
+    return table;
+  }
+
+ private:
+  static constexpr double ln2 = 0.69314718055994530942;
 
   [[gnu::noinline]] void fit_ring(int j) const
   {
@@ -436,19 +427,16 @@ class FiniteDepthTable {
     const B R = simd::load<Arch>(R_in), z = simd::load<Arch>(z_in), zeta = simd::load<Arch>(zeta_in);
     const B a = -(z + zeta), aZ = xsimd::abs(z - zeta);
     const B r1 = sqrt(R * R + a * a);
-    // the cells of every lane; a table whose cell is the same in all lanes is summed on the
-    // lanes at once (ChebyshevPatches::lanes), otherwise point by point
+    // the cells of every lane; a table is summed on all lanes at once (ChebyshevPatches::lanes)
+    // once per distinct cell among the lanes (grouped), point by point if there are more than
+    // three
     alignas(64) double as[W], aZs[W];
     a.store_aligned(as), aZ.store_aligned(aZs);
     int iR[W], iA[W], iB[W];
-    bool same_R = true, same_A = true, same_B = true;
     for (std::size_t i = 0; i < W; ++i) {
       iR[i] = std::min(static_cast<int>(R_in[i] * inv_w_R_), n_R_ - 1);
       iA[i] = std::clamp(static_cast<int>((2.0 * d - as[i]) * inv_w_s_), 0, n_s_ - 1) * n_R_ + iR[i];
       iB[i] = std::min(static_cast<int>(aZs[i] * inv_w_Z_), n_Z_ - 1) * n_R_ + iR[i];
-      same_R = same_R && iR[i] == iR[0];
-      same_A = same_A && iA[i] == iA[0];
-      same_B = same_B && iB[i] == iB[0];
     }
     Sums<B> t;
     alignas(64) double buf[3][W];
@@ -456,9 +444,13 @@ class FiniteDepthTable {
       for (int k = 0; k < n; ++k) v[k] = B::load_aligned(buf[k]);
     };
     B A[3], Q[3], J[2], FM[2];
-    if (same_A) {
-      qa_.template lanes<Arch>(static_cast<std::size_t>(iA[0]), -a, R, A);
-    } else {
+    const B X = nu * R, Y = nu * a, rho = nu * r1;
+    const B none(0.0);
+    auto qa = [&](int p, const B& u, const B& v, const B&, B o[3]) { qa_.template lanes<Arch>(static_cast<std::size_t>(p), u, v, o); };
+    auto qb = [&](int p, const B& u, const B& v, const B&, B o[3]) { qb_.template lanes<Arch>(static_cast<std::size_t>(p), u, v, o); };
+    auto bj = [&](int p, const B& u, const B&, const B&, B o[2]) { bessel_.template lanes<Arch>(static_cast<std::size_t>(p), u, B(0.5), o); };
+    auto fm = [&](int p, const B& u, const B& v, const B& w, B o[2]) { deep_.template lanes<Arch>(p, u, v, w, o); };
+    if (!grouped<Arch, 3>(iA, -a, R, none, qa, A)) {
       for (std::size_t i = 0; i < W; ++i) {
         double o[3];
         qa_.evaluate(static_cast<std::size_t>(iA[i]), -as[i], R_in[i], o);
@@ -466,9 +458,7 @@ class FiniteDepthTable {
       }
       from_buffer(A, 3);
     }
-    if (same_B) {
-      qb_.template lanes<Arch>(static_cast<std::size_t>(iB[0]), aZ, R, Q);
-    } else {
+    if (!grouped<Arch, 3>(iB, aZ, R, none, qb, Q)) {
       for (std::size_t i = 0; i < W; ++i) {
         double o[3];
         qb_.evaluate(static_cast<std::size_t>(iB[i]), aZs[i], R_in[i], o);
@@ -476,9 +466,7 @@ class FiniteDepthTable {
       }
       from_buffer(Q, 3);
     }
-    if (same_R) {
-      bessel_.template lanes<Arch>(static_cast<std::size_t>(iR[0]), R, B(0.5), J);
-    } else {
+    if (!grouped<Arch, 2>(iR, R, none, none, bj, J)) {
       for (std::size_t i = 0; i < W; ++i) {
         double o[2];
         bessel_.evaluate(static_cast<std::size_t>(iR[i]), R_in[i], 0.5, o);
@@ -486,10 +474,11 @@ class FiniteDepthTable {
       }
       from_buffer(J, 2);
     }
-    const B X = nu * R, Y = nu * a, rho = nu * r1;
-    if (!deep_.template lanes<Arch>(X, Y, rho, FM)) {
-      alignas(64) double xs[W], ys[W], rs[W];
-      X.store_aligned(xs), Y.store_aligned(ys), rho.store_aligned(rs);
+    alignas(64) double xs[W], ys[W], rs[W];
+    X.store_aligned(xs), Y.store_aligned(ys), rho.store_aligned(rs);
+    int iF[W];
+    for (std::size_t i = 0; i < W; ++i) iF[i] = DeepWaveTable::patch_id(xs[i], ys[i], rs[i]);
+    if (!grouped<Arch, 2>(iF, X, Y, rho, fm, FM)) {
       for (std::size_t i = 0; i < W; ++i) deep_.evaluate(xs[i], ys[i], rs[i], buf[0][i], buf[1][i]);
       from_buffer(FM, 2);
     }
@@ -504,6 +493,47 @@ class FiniteDepthTable {
   }
 
  private:
+  /// Sums a table on the lanes: kernel(id, u, v, w, out) once for each distinct cell id among
+  /// the lanes (at most three; the other lanes' arguments replaced by those of the group's
+  /// first lane, so that nothing is extrapolated, and the results merged by select). Returns
+  /// false (out untouched) for more than three distinct ids or a negative one.
+  template <class Arch, int K, class Kernel>
+  [[gnu::always_inline]] static inline bool grouped(const int* id, const simd::Batch<Arch>& u, const simd::Batch<Arch>& v,
+                                                    const simd::Batch<Arch>& w, const Kernel& kernel,
+                                                    simd::Batch<Arch> out[K])
+  {
+    using B = simd::Batch<Arch>;
+    constexpr std::size_t W = simd::width<Arch>;
+    constexpr int max_groups = 3;
+    int ids[max_groups];
+    std::size_t first[max_groups];
+    int n = 0;
+    for (std::size_t i = 0; i < W; ++i) {
+      if (id[i] < 0) return false;
+      bool found = false;
+      for (int g = 0; g < n; ++g) found = found || ids[g] == id[i];
+      if (found) continue;
+      if (n == max_groups) return false;
+      ids[n] = id[i], first[n] = i, ++n;
+    }
+    if (n == 1) {
+      kernel(ids[0], u, v, w, out);
+      return true;
+    }
+    alignas(64) double us[W], vs[W], ws[W], idd[W];
+    u.store_aligned(us), v.store_aligned(vs), w.store_aligned(ws);
+    for (std::size_t i = 0; i < W; ++i) idd[i] = id[i];
+    const B idb = B::load_aligned(idd);
+    for (int g = 0; g < n; ++g) {
+      const auto mask = idb == B(static_cast<double>(ids[g]));
+      const std::size_t f = first[g];
+      B tmp[K];
+      kernel(ids[g], simd::select(mask, u, B(us[f])), simd::select(mask, v, B(vs[f])), simd::select(mask, w, B(ws[f])), tmp);
+      for (int k = 0; k < K; ++k) out[k] = g == 0 ? tmp[k] : simd::select(mask, tmp[k], out[k]);
+    }
+    return true;
+  }
+
   /// The tabulated quantities at one point: Q = QA + QB, ∂Q/∂R, ∂QA/∂s, ∂QB/∂|Z|, J0(kR),
   /// ∂J0(kR)/∂R, F, m.
   template <class T>
