@@ -354,3 +354,25 @@ TEST_CASE("Truncated cylinder: convergence with the mesh level (slow)", "[couple
   CHECK(worst[1] < worst[0] / 1.8);
   CHECK(worst[1] < 0.002);
 }
+
+TEST_CASE("Truncated cylinder: the 0.1 % mesh, level 1 with edge grading 16 (slow)", "[coupled][hydro][slow]")
+{
+  // The error follows the size of the cell at the bottom edge (docs/validation.md §7b): level 1
+  // with that cell h/16 (12635 nodes) holds every heave and surge A, B, X within 0.1 %
+  // (measured: largest 0.060 % at ka = 0.5 and 0.071 % at ka = 1, both A33), the mesh of
+  // docs/performance.md's 0.1 % timings.
+  const auto table = reference_table(deep_geometry);
+  const auto mx = sweep_maxima(table);
+  const Model m = make_model(deep_geometry, 1, 16.0);
+  for (const double ka : {0.5, 1.0}) {
+    const Reference& ref = row(table, ka);
+    const Computed c = compute(m, ref.nua);
+    const Errors err = compare(m, ref, c, mx);
+    INFO(describe(ref, c, err));
+    REQUIRE(err.e.size() == compared_real.size() + compared_force.size());
+    for (const auto& [q, e] : err.e) {
+      INFO(q << " error " << e);
+      if (!is_pitch(q)) CHECK(e < 0.001);
+    }
+  }
+}
