@@ -116,7 +116,7 @@ TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by
       }
     for (int run = 0; run < 6; ++run)  // runs of 2W points in two or three cells of each table
       for (std::size_t i = 0; i < 2 * W; ++i) {
-        R.push_back(d * (0.1 + 0.15 * run + 0.3 * (i % 3 == 2)));
+        R.push_back(d * (0.05 + 0.12 * run + 0.25 * (i % 3 == 2)));  // R < d: all tabulated
         z.push_back(-d * 0.1 * run);
         zeta.push_back(-d * (i % 2 == 0 ? 0.2 : 0.7));
       }
