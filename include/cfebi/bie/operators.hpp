@@ -21,6 +21,11 @@
 /// (collocation point, Gauss point) pair is nearly all of it; frequency_operators evaluates G for
 /// all Gauss points of a collocation point at once, with the SIMD batch evaluator when the Green's
 /// function has one (BatchGreenFunction: FiniteDepthGreen), 2.6× faster than point by point.
+///
+/// For a single use at one frequency (the DtN checks of verification.hpp),
+/// apply_dirichlet_to_neumann computes V⁻¹ U Φ for given potentials with the same integrals but
+/// without U, W or V⁻¹ U: 16 n_flux² bytes (the complex V, factorised in place) instead of the
+/// ≈ 110 n_flux² of static_operators + frequency_operators + dirichlet_to_neumann (n_potential ≈ n_flux).
 
 #include <cfebi/simd/batch.hpp>  // first: see its note on GCC 12 intrinsic warnings
 #include <cfebi/bie/surface.hpp>
@@ -480,7 +485,7 @@ Eigen::MatrixXcd coupling_block(const StaticOperators<F>& op, const FrequencyOpe
 /// frequency_operators and dirichlet_to_neumann (agreement to round-off), but U is applied to Φ
 /// row by row as it is integrated — U, W and V⁻¹ U are never formed, and nothing is kept for
 /// another frequency — and V is assembled once, complex, and LU-factorised in place. Memory
-/// ≈ 16 n_flux² bytes (V) against ≈ 80 n_flux² for the three steps; time: G at every
+/// ≈ 16 n_flux² bytes (V) against ≈ 110 n_flux² for the three steps; time: G at every
 /// (collocation point, Gauss point) pair, the singular rows, and one LU (≈ 8/3 n_flux³ flops).
 template <int SmoothPoints = 4, class F, class Green>
 Eigen::MatrixXcd apply_dirichlet_to_neumann(const BoundarySurface<F>& s, const SingularModel& model, const Green& g,
