@@ -1,2 +1,2 @@
-cfebi_add_test(test_coupled SOURCES test_manufactured.cpp test_hemisphere.cpp test_diffraction.cpp)
+cfebi_add_test(test_coupled SOURCES test_manufactured.cpp test_hemisphere.cpp test_diffraction.cpp test_composition.cpp)
 cfebi_add_test(test_truncated_cylinder SOURCES test_truncated_cylinder.cpp)

@@ -2,7 +2,9 @@
 // the incident wave, the consistency identities of DESIGN §1 (symmetry of A and B, B ≥ 0,
 // Haskind = direct, energy relation) on an axisymmetric and a non-axisymmetric body, the sign
 // of X in the long-wave limit, and the bottom-mounted cylinder against MacCamy & Fuchs (1954)
-// (tests/reference/maccamy_fuchs.py → tests/data/maccamy_fuchs.csv).
+// (tests/reference/maccamy_fuchs.py → tests/data/maccamy_fuchs.csv). The body pressures
+// (body_pressures) integrate to the same F and X, and tend to the hydrostatic ρ g e^{kz} e^{ikx}
+// of the incident wave in long waves.
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/green/finite_depth.hpp>
@@ -39,6 +41,25 @@ std::vector<double> equally_spaced_headings(int n, double first = 0.0)
 double seconds_since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// How far the pressures' integrals are from the result's forces: max |ΔF| / max |F| for the
+/// radiation force F_ij = ω² A_ij + iω B_ij, the direct X and its Froude-Krylov part.
+struct PressureIntegrals {
+  double radiation, excitation, froude_krylov;
+};
+
+PressureIntegrals pressure_integrals(const hydro::FrequencyResult& r, const hydro::BodyPressures& p)
+{
+  const double w = r.omega;
+  const Eigen::MatrixXcd f = (w * w) * r.added_mass.cast<C>() + C(0, w) * r.damping.cast<C>();
+  // integrate_pressures puts column (mode j) of p in row j: F(j, i) = F_ij
+  const Eigen::MatrixXcd fp = hydro::integrate_pressures(p, p.radiation, r.reference_points).transpose();
+  const Eigen::MatrixXcd xp = hydro::integrate_pressures(p, p.diffraction, r.reference_points);
+  const Eigen::MatrixXcd fk = hydro::integrate_pressures(p, p.incident, r.reference_points);
+  return {(fp - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(),
+          (xp - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff(),
+          (fk - r.froude_krylov).cwiseAbs().maxCoeff() / r.froude_krylov.cwiseAbs().maxCoeff()};
 }
 
 /// The unit hemisphere (Hex20, level 1) in `box`, after checking that ka is ≥ 5 % away from the
@@ -146,6 +167,30 @@ TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Hask
   const Eigen::MatrixXcd fk = hydro::axisymmetric_excitation(r.froude_krylov.row(0), 8);
   const Eigen::MatrixXcd be_fk = hydro::energy_relation_damping(fk, equally_spaced_headings(8), ka, water);
   CHECK(std::abs(be_fk(2, 2).real() - r.damping(2, 2)) > 0.05 * r.damping(2, 2));
+
+  // body pressures: Σ w p n^B_i over the points reproduces F_ij = ω²A_ij + iωB_ij and X_i.
+  // The same integrals as solve_frequency's (same rule, Q^T φ = Σ_q w_q φ(q) n_i(q)) in another
+  // order: round-off (measured ≤ 3e-16); a wrong factor, sign or interpolation is O(1).
+  const auto p = hydro::body_pressures(body.mesh, r, water);
+  const PressureIntegrals pi_err = pressure_integrals(r, p);
+  double area = 0;
+  for (double w : p.weights) area += w;
+  INFO("pressures at " << p.n_points() << " points: radiation " << pi_err.radiation << ", excitation "
+                       << pi_err.excitation << ", Froude-Krylov " << pi_err.froude_krylov << "; wetted area " << area);
+  CHECK(p.n_points() > 0);
+  CHECK(pi_err.radiation < 1e-12);
+  CHECK(pi_err.excitation < 1e-12);
+  CHECK(pi_err.froude_krylov < 1e-12);
+  // the wetted area 2πa² (the level-1 quadratic faces approximate the sphere)
+  CHECK(std::abs(area - 2 * pi) < 1e-3 * 2 * pi);
+  // the normals point out of the body into the fluid: radially outward on the sphere
+  for (int q = 0; q < p.n_points(); ++q) {
+    const auto& x = p.points[static_cast<std::size_t>(q)];
+    const auto& n = p.normals[static_cast<std::size_t>(q)];
+    CHECK(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0.99);
+  }
+  CHECK_THROWS_WITH(hydro::body_pressures(body.mesh, r, hydro::WaveConditions{1025.0, 1.0, inf}),
+                    Catch::Matchers::Contains("density"));
 }
 
 TEST_CASE("Floating hemisphere in long waves: heave X -> rho g A_wp (real, positive), surge X -> -i omega^2 (rho V + A11)",
@@ -179,6 +224,34 @@ TEST_CASE("Floating hemisphere in long waves: heave X -> rho g A_wp (real, posit
   CHECK(x1.imag() < 0);
   CHECK(std::abs(x1 - x1_long) < 0.1 * std::abs(x1_long));
   CHECK(std::abs(std::arg(x1) + 0.5 * pi) < 1e-2);
+
+  // Pressures in long waves: the incident pressure iωρφ0 is the hydrostatic pressure of the
+  // wave, ρ g e^{kz} e^{ik x} (positive under a crest; p = −iωρφ0 would give −ρ g), and the
+  // scattered part is O(ka) of it, so the total pressure tends to the same (measured: within
+  // 7.9 % at every point at ka = 0.1). The scattered part lowers the mean: on the bottom
+  // ∫ p7 (−n3) dS = X3 − X3^FK ≈ −ω² A33 < 0, a deficit of about ω² A33/(ρ g A_wp) = 0.059 here
+  // (measured area mean 0.946 − 0.013i); a sign error in φ7 would raise it to ≈ 1.05.
+  const auto p = hydro::body_pressures(body.mesh, r, water);
+  double incident = 0, total = 0;
+  C mean = 0;
+  for (int q = 0; q < p.n_points(); ++q) {
+    const auto& x = p.points[static_cast<std::size_t>(q)];
+    const C hydrostatic = water.density * water.gravity * std::exp(r.wavenumber * x[2]) * std::exp(C(0, r.wavenumber * x[0]));
+    incident = std::max(incident, std::abs(p.incident(q, 0) - hydrostatic));
+    total = std::max(total, std::abs(p.diffraction(q, 0) / hydrostatic - 1.0));
+    mean += p.weights[static_cast<std::size_t>(q)] * p.diffraction(q, 0) / hydrostatic;
+  }
+  mean /= 2 * pi;
+  INFO("long waves ka = 0.1: |p0 - rho g e^kz e^ikx| <= " << incident << ", |p/(rho g e^kz e^ikx) - 1| <= " << total
+                                                          << ", area mean " << mean);
+  CHECK(incident < 1e-14);
+  CHECK(total < 0.1);
+  CHECK(mean.real() > 0.9);
+  CHECK(mean.real() < 0.98);
+  CHECK(std::abs(mean.imag()) < 0.05);
+  const PressureIntegrals pi_err = pressure_integrals(r, p);
+  CHECK(pi_err.radiation < 1e-12);
+  CHECK(pi_err.excitation < 1e-12);
 }
 
 TEST_CASE("solve_frequency rejects bad input and names it", "[coupled][hydro][errors]")
@@ -379,6 +452,15 @@ TEST_CASE("Yawed barge, deep water, 36 headings: A, B symmetric, B >= 0, Haskind
   CHECK(id.energy < 1e-2);
   // the yaw couples surge and sway: A12 is not small (a check that the test has teeth)
   CHECK(std::abs(r.added_mass(0, 1)) > 0.05 * std::abs(r.added_mass(0, 0)));
+  // body pressures (36 headings, rotations about (0, 0, −0.1) with every moment non-zero)
+  // integrate to F and X to round-off
+  const auto p = hydro::body_pressures(body.mesh, r, water);
+  const PressureIntegrals pi_err = pressure_integrals(r, p);
+  INFO("barge pressures at " << p.n_points() << " points: radiation " << pi_err.radiation << ", excitation "
+                             << pi_err.excitation << ", Froude-Krylov " << pi_err.froude_krylov);
+  CHECK(pi_err.radiation < 1e-12);
+  CHECK(pi_err.excitation < 1e-12);
+  CHECK(pi_err.froude_krylov < 1e-12);
   // too few headings break the energy relation (the integrand has harmonics up to ~2kL)
   const std::vector<double> three{0.1, 0.1 + 2 * pi / 3, 0.1 + 4 * pi / 3};
   Eigen::MatrixXcd x3(3, 6);

@@ -24,6 +24,16 @@
 ///   Eigen::MatrixXcd phi = system.solve(g, nu, loads);             // n_nodes × n_rhs
 ///   Eigen::MatrixXcd k2 = system.coupling_block(g, nu);            // or in two steps
 ///   phi = system.solve_with_coupling(k2, nu, loads, hydro::SolveStrategy::sparse_lu);
+///
+/// Compile-time composition (docs/solver.md "Composition at compile time"): the element E, the
+/// volume rule of K_s (default fem::DefaultRule<E>, (degree + 1)^3 Gauss points) and the face
+/// rule of M_F (default fem::DefaultRule<E::FaceElement>) are template parameters:
+///
+///   using Gauss4 = quadrature::TensorRule<quadrature::GaussLegendre<4>, 3>;
+///   const hydro::CoupledSystem<element::Hex20, Gauss4> system(mesh, bie::singular_model(g));
+///
+/// The Green's function is the type parameter of solve (and of hydro::solve_frequency);
+/// hydro::CoupledSolver (diffraction.hpp) fixes all of them in one type.
 
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/operators.hpp>
@@ -32,6 +42,7 @@
 #include <cfebi/fem/assembly.hpp>
 #include <cfebi/fem/element_matrices.hpp>
 #include <cfebi/mesh/mesh.hpp>
+#include <cfebi/quadrature/tensor_rule.hpp>
 #include <cfebi/solver/element_ordering.hpp>
 #include <cfebi/solver/element_topology.hpp>
 #include <cfebi/solver/frontal_solver.hpp>
@@ -43,6 +54,7 @@
 #include <chrono>
 #include <cmath>
 #include <complex>
+#include <concepts>
 #include <memory>
 #include <mutex>
 #include <vector>
@@ -73,9 +85,31 @@ struct CondensationInfo {
   solver::FrontalStatistics frontal;  ///< front widths, flops, bytes of the stored factors
 };
 
-template <class E>
+/// A compile-time quadrature rule on the reference cell [−1, 1]^Dim: quadrature::QuadratureRule
+/// with static `n_points`, `points` and `weights` (GaussLegendre, TensorRule).
+template <class R, int Dim>
+concept CompileTimeRule = quadrature::QuadratureRule<R> && requires {
+  { R::n_points } -> std::convertible_to<int>;
+  R::points[0];
+  R::weights[0];
+} && (R::dim == Dim);
+
+template <class E, class VolumeRule = fem::DefaultRule<E>, class FaceRule = fem::DefaultRule<typename E::FaceElement>>
 class CoupledSystem {
+  static_assert(element::ElementWithFaces<E>,
+                "CoupledSystem<E, ...>: E must be an element type with faces (element::ElementWithFaces, e.g. Hex20)");
+  static_assert(CompileTimeRule<VolumeRule, E::dim>,
+                "CoupledSystem<E, VolumeRule, ...>: VolumeRule must be a compile-time quadrature rule on the element's "
+                "reference cell (dim == E::dim, static n_points, points, weights), e.g. "
+                "quadrature::TensorRule<quadrature::GaussLegendre<4>, 3>");
+  static_assert(CompileTimeRule<FaceRule, E::dim - 1>,
+                "CoupledSystem<E, VolumeRule, FaceRule>: FaceRule must be a compile-time quadrature rule on the face's "
+                "reference cell (dim == E::dim - 1), e.g. quadrature::TensorRule<quadrature::GaussLegendre<3>, 2>");
+
  public:
+  using Element = E;
+  using VolumeQuadrature = VolumeRule;  ///< the rule of K_s (and of the frontal condensation)
+  using FaceQuadrature = FaceRule;      ///< the rule of M_F and of load()
   using Face = typename E::FaceElement;
   using Complex = std::complex<double>;
 
@@ -85,8 +119,8 @@ class CoupledSystem {
   CoupledSystem(const mesh::Mesh<E>& mesh, const bie::SingularModel& model,
                 SolveStrategy strategy = SolveStrategy::frontal)
       : mesh_(mesh),
-        stiffness_(fem::assemble_stiffness(mesh)),
-        surface_mass_(fem::assemble_face_mass(mesh, mesh::BoundaryKind::free_surface)),
+        stiffness_(fem::assemble_stiffness<E, VolumeRule>(mesh)),
+        surface_mass_(fem::assemble_face_mass<E, FaceRule>(mesh, mesh::BoundaryKind::free_surface)),
         surface_(bie::extract_surface(mesh)),
         static_(bie::static_operators(surface_, model)),
         strategy_(strategy),
@@ -109,10 +143,10 @@ class CoupledSystem {
   template <class G>
   Eigen::VectorXcd load(mesh::BoundaryKind kind, G&& g) const
   {
-    const Eigen::VectorXd re = fem::assemble_neumann_load(mesh_, kind, [&](const auto& x, const auto& n) {
+    const Eigen::VectorXd re = fem::assemble_neumann_load<E, FaceRule>(mesh_, kind, [&](const auto& x, const auto& n) {
       return std::real(g(x, n));
     });
-    const Eigen::VectorXd im = fem::assemble_neumann_load(mesh_, kind, [&](const auto& x, const auto& n) {
+    const Eigen::VectorXd im = fem::assemble_neumann_load<E, FaceRule>(mesh_, kind, [&](const auto& x, const auto& n) {
       return std::imag(g(x, n));
     });
     return re.cast<Complex>() + Complex(0, 1) * im.cast<Complex>();
@@ -206,7 +240,7 @@ class CoupledSystem {
     // K_s on the eliminated nodes is symmetric positive definite (each part of V1 touches R),
     // so threshold pivoting never delays; if it did, the delayed nodes join the block.
     const solver::Condensation<double> c = s.solver->factorize(
-        [&](int e, solver::ElementMatrices<double>& em) { em.matrix = fem::element_stiffness<E>(mesh_.element_nodes(e), e); },
+        [&](int e, solver::ElementMatrices<double>& em) { em.matrix = fem::element_stiffness<E, VolumeRule>(mesh_.element_nodes(e), e); },
         0);
     CFEBI_NUMERIC_CHECK(c.row_variables == c.col_variables,
                         "the condensation of K_s has different row and column variables");

@@ -31,14 +31,27 @@
 /// Several bodies: the body faces' BoundaryTag::body ids, sorted ascending, number the bodies
 /// b = 0, 1, …; rows 6b … 6b + 5 are body b's surge, sway, heave, roll, pitch, yaw about
 /// reference_points[b].
+///
+/// Every integral over the bodies (Q, the diffraction load P7, ∫ φ0 n^B_i dS) uses one rule,
+/// BodyQuadrature<E> ((degree + 2)² Gauss points per face: exact for ∫ N_a n^B_i dS on
+/// isoparametric faces of degree ≤ 2, rotations included, and a point more for the oscillating
+/// φ0). body_pressures gives p = iωρφ at that rule's points, so Σ w p n^B_i over them is the
+/// F_ij and X_i of the result to round-off (docs/theory.md "Body pressures").
+///
+/// CoupledSolver<E, VolumeRule, Green, Symmetry> fixes the element, the FE rule and the Green's
+/// function in one type (DESIGN §6; docs/solver.md "Composition at compile time").
 
+#include <cfebi/bie/green_models.hpp>
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
 #include <cfebi/element/isoparametric.hpp>
 #include <cfebi/fem/element_matrices.hpp>
+#include <cfebi/green/green_value.hpp>
+#include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/radiation.hpp>
 #include <cfebi/mesh/mesh.hpp>
+#include <cfebi/quadrature/tensor_rule.hpp>
 #include <cfebi/special/dispersion.hpp>
 
 #include <Eigen/Core>
@@ -48,6 +61,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <concepts>
 #include <limits>
 #include <string>
 #include <vector>
@@ -164,9 +178,17 @@ inline std::vector<std::string> mode_labels(int n_bodies)
   return out;
 }
 
-/// Q (n_nodes × 6 n_bodies): Q(a, 6b + j) = ∫_{S_B^b} n^B_j N_a dS over the faces of body b,
-/// generalised normal about reference_points[b] (radiation.hpp's body_normal_loads, per body).
+/// The rule of every integral over the bodies in solve_frequency and of body_pressures:
+/// (degree + 2) Gauss points per direction of the face. For faces of degree p ≤ 2 it integrates
+/// N_a n^B_i dS exactly for all six modes: n dS is a polynomial of degree 2p − 1 per variable,
+/// (x − x_ref) × n dS of 3p − 1, times N_a at most 4p − 1 ≤ 2 (p + 2) − 1.
 template <class E>
+using BodyQuadrature = quadrature::TensorRule<quadrature::GaussLegendre<E::FaceElement::degree + 2>, E::dim - 1>;
+
+/// Q (n_nodes × 6 n_bodies): Q(a, 6b + j) = ∫_{S_B^b} n^B_j N_a dS over the faces of body b,
+/// generalised normal about reference_points[b] (radiation.hpp's body_normal_loads, per body),
+/// by the face rule Rule.
+template <class E, class Rule = BodyQuadrature<E>>
 Eigen::MatrixXd body_normal_loads(const mesh::Mesh<E>& mesh, const std::vector<mesh::Point3>& reference_points)
 {
   const std::vector<int> ids = body_ids(mesh);
@@ -177,7 +199,7 @@ Eigen::MatrixXd body_normal_loads(const mesh::Mesh<E>& mesh, const std::vector<m
   Eigen::MatrixXd q(mesh.n_nodes(), 6 * nb);
   for (int b = 0; b < nb; ++b)
     for (int j = 0; j < 6; ++j)
-      q.col(6 * b + j) = fem::assemble_face_load(
+      q.col(6 * b + j) = fem::assemble_face_load<E, Rule>(
           mesh,
           [&](const mesh::BoundaryFace& f) { return f.tag.kind == mesh::BoundaryKind::body && f.tag.body == ids[b]; },
           [&](const auto& x, const auto& n, const mesh::BoundaryFace&) {
@@ -197,7 +219,7 @@ struct IncidentWaveData {
   Eigen::MatrixXcd froude_krylov;  ///< n_headings × 6 n_bodies
 };
 
-template <class E, class Rule = quadrature::TensorRule<quadrature::GaussLegendre<E::FaceElement::degree + 2>, 2>>
+template <class E, class Rule = BodyQuadrature<E>>
 IncidentWaveData incident_wave_data(const mesh::Mesh<E>& mesh, double nu, const std::vector<double>& headings,
                                     const std::vector<mesh::Point3>& reference_points, const WaveConditions& water)
 {
@@ -250,6 +272,8 @@ struct FrequencyResult {
   Eigen::MatrixXcd froude_krylov;        ///< the incident-wave part −iωρ ∫ φ0 n^B_i dS of both
   Eigen::MatrixXcd radiation_potential;    ///< n_nodes × 6 n_bodies, φ_j per unit displacement
   Eigen::MatrixXcd diffraction_potential;  ///< n_nodes × n_headings, scattered φ7 per unit amplitude
+  std::vector<mesh::Point3> reference_points;  ///< centre of body b's rotations
+  double density = 0;                          ///< ρ of the solve (the pressures' factor)
 
   int n_bodies() const { return static_cast<int>(body_ids.size()); }
   int n_modes() const { return static_cast<int>(modes.size()); }
@@ -275,8 +299,8 @@ void check_green(const Green& g, double nu, const WaveConditions& water)
 /// Radiation of the six rigid modes of every body and diffraction of every heading at
 /// ν = ω²/g, in one coupled solve with 6 n_bodies + n_headings right-hand sides. g must be the
 /// Green's function for this ν and depth (its singular model the system's).
-template <class E, class Green>
-FrequencyResult solve_frequency(const CoupledSystem<E>& system, const Green& g, double nu,
+template <class E, class VolumeRule, class FaceRule, class Green>
+FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Green& g, double nu,
                                 const std::vector<double>& headings,
                                 const std::vector<mesh::Point3>& reference_points, const WaveConditions& water)
 {
@@ -294,6 +318,8 @@ FrequencyResult solve_frequency(const CoupledSystem<E>& system, const Green& g, 
   r.headings = headings;
   r.body_ids = body_ids(mesh);
   r.modes = mode_labels(r.n_bodies());
+  r.reference_points = reference_points;
+  r.density = water.density;
   const Eigen::MatrixXd q = body_normal_loads(mesh, reference_points);  // checks the count
   const IncidentWaveData inc = incident_wave_data(mesh, nu, headings, reference_points, water);
   const int nm = static_cast<int>(q.cols()), nh = static_cast<int>(headings.size());
@@ -318,6 +344,209 @@ FrequencyResult solve_frequency(const CoupledSystem<E>& system, const Green& g, 
   r.excitation_haskind = factor * (inc.froude_krylov + (psi.transpose() * inc.load).transpose());
   return r;
 }
+
+// ---------------------------------------------------------------------------------------------
+// Body pressures (docs/theory.md "Body pressures").
+
+/// The hydrodynamic pressure amplitudes on the wetted body surfaces at the points of a face rule
+/// (body_pressures). Time dependence e^{−iωt}: the pressure is Re{p e^{−iωt}}, p = iωρφ, the
+/// linear dynamic part −ρ ∂Φ/∂t (no hydrostatic −ρgz, no restoring term of a moving body).
+/// Columns: radiation mode j = 6b + k per unit DISPLACEMENT amplitude ξ_j (multiply by 1/(−iω)
+/// for per unit velocity), heading h per unit wave amplitude A = 1. Integrals:
+///
+///   F_ij = −Σ_q w_q p_j(q) n^B_i(q)  (= ω² A_ij + iω B_ij),   X_i = −Σ_q w_q p_h(q) n^B_i(q)
+///
+/// over the points q of body b (n^B_i about that body's reference point): integrate_pressures.
+struct BodyPressures {
+  std::vector<int> body;              ///< body index b = 0, 1, … of each point
+  std::vector<int> face;              ///< the point's face: index into mesh.boundary_faces
+  std::vector<mesh::Point3> points;   ///< x of each point
+  std::vector<mesh::Point3> normals;  ///< unit body normal n^B, out of the body into the fluid
+  std::vector<double> weights;        ///< rule weight × area element: Σ_q w_q f(q) ≈ ∫_{S_B} f dS
+  Eigen::MatrixXcd radiation;         ///< n_points × 6 n_bodies: p_j = iωρ φ_j per unit displacement
+  Eigen::MatrixXcd incident;          ///< n_points × n_headings: iωρ φ0 (the Froude-Krylov pressure)
+  Eigen::MatrixXcd diffraction;       ///< n_points × n_headings: iωρ (φ0 + φ7), total, per unit amplitude
+
+  int n_points() const { return static_cast<int>(points.size()); }
+};
+
+/// The pressures of one frequency's result on the body faces of `mesh` (the mesh of the solve):
+/// φ_j, φ7 interpolated from the nodes by the face's shape functions, φ0 evaluated exactly, at
+/// the points of Rule (default BodyQuadrature<E>, the rule of solve_frequency's body integrals,
+/// so that integrate_pressures reproduces r's forces to round-off).
+template <class E, class Rule = BodyQuadrature<E>>
+BodyPressures body_pressures(const mesh::Mesh<E>& mesh, const FrequencyResult& r, const WaveConditions& water)
+{
+  static_assert(CompileTimeRule<Rule, E::dim - 1>, "body_pressures<E, Rule>: Rule must be a compile-time rule on the face");
+  using Face = typename E::FaceElement;
+  using Complex = std::complex<double>;
+  detail::check_water(water);
+  CFEBI_REQUIRE(r.radiation_potential.rows() == mesh.n_nodes() && r.diffraction_potential.rows() == mesh.n_nodes(),
+                "the result has potentials on " << r.radiation_potential.rows() << " nodes, the mesh has "
+                                                << mesh.n_nodes());
+  CFEBI_REQUIRE(r.diffraction_potential.cols() == r.n_headings() && r.radiation_potential.cols() == r.n_modes(),
+                "the result's potentials do not match its " << r.n_modes() << " modes and " << r.n_headings()
+                                                            << " headings");
+  CFEBI_REQUIRE(water.density == r.density && std::abs(std::sqrt(r.nu * water.gravity) - r.omega) <= 1e-12 * r.omega,
+                "the water (density " << water.density << ", gravity " << water.gravity
+                                      << ") is not the one of the solve (density " << r.density << ", omega " << r.omega
+                                      << " at nu " << r.nu << ")");
+  const std::vector<int> ids = body_ids(mesh);
+  CFEBI_REQUIRE(ids == r.body_ids, "the mesh's bodies are not the result's");
+  std::vector<IncidentWave> waves;
+  for (double beta : r.headings) waves.emplace_back(r.nu, beta, water);
+  const Complex factor(0, r.omega * water.density);  // iωρ
+  const int nm = r.n_modes(), nh = r.n_headings();
+
+  BodyPressures out;
+  std::vector<std::array<double, Face::n_nodes>> shapes;
+  std::vector<std::array<int, Face::n_nodes>> face_nodes;
+  for (int fi = 0; fi < static_cast<int>(mesh.boundary_faces.size()); ++fi) {
+    const auto& face = mesh.boundary_faces[static_cast<std::size_t>(fi)];
+    if (face.tag.kind != mesh::BoundaryKind::body) continue;
+    const int b = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), face.tag.body) - ids.begin());
+    const auto x = element::face_coordinates<E>(mesh.element_nodes(face.element), face.local_face);
+    const auto nodes = mesh.face_nodes(face);
+    for (int q = 0; q < Rule::n_points; ++q) {
+      const auto s = element::surface_map<Face>(x, Rule::points[q], face.local_face);
+      out.body.push_back(b);
+      out.face.push_back(fi);
+      out.points.push_back({s.x[0], s.x[1], s.x[2]});
+      out.normals.push_back({-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]});
+      out.weights.push_back(Rule::weights[q] * s.area_element);
+      std::array<double, Face::n_nodes> sh{};
+      std::array<int, Face::n_nodes> nd{};
+      for (int a = 0; a < Face::n_nodes; ++a) {
+        sh[static_cast<std::size_t>(a)] = s.shape[a];
+        nd[static_cast<std::size_t>(a)] = nodes[a];
+      }
+      shapes.push_back(sh);
+      face_nodes.push_back(nd);
+    }
+  }
+  const int np = out.n_points();
+  out.radiation = Eigen::MatrixXcd::Zero(np, nm);
+  out.incident = Eigen::MatrixXcd::Zero(np, nh);
+  out.diffraction = Eigen::MatrixXcd::Zero(np, nh);
+  for (int p = 0; p < np; ++p) {
+    const auto& sh = shapes[static_cast<std::size_t>(p)];
+    const auto& nd = face_nodes[static_cast<std::size_t>(p)];
+    for (int a = 0; a < Face::n_nodes; ++a) {
+      const double n_a = sh[static_cast<std::size_t>(a)];
+      const int node = nd[static_cast<std::size_t>(a)];
+      out.radiation.row(p) += n_a * r.radiation_potential.row(node);
+      out.diffraction.row(p) += n_a * r.diffraction_potential.row(node);
+    }
+    for (int h = 0; h < nh; ++h)
+      out.incident(p, h) = waves[static_cast<std::size_t>(h)].evaluate(out.points[static_cast<std::size_t>(p)]).potential;
+  }
+  out.radiation *= factor;
+  out.incident *= factor;
+  out.diffraction = factor * out.diffraction + out.incident;
+  return out;
+}
+
+/// The generalised forces of pressure columns p (n_points × n_columns, e.g. BodyPressures::
+/// radiation or diffraction): F(c, 6b + i) = −Σ_{q on body b} w_q p(q, c) n^B_i(q), n^B_i about
+/// reference_points[b]. Radiation columns give F_ij = ω² A_ij + iω B_ij (as F(j, i)); diffraction
+/// columns the exciting forces X (n_headings × 6 n_bodies, the layout of FrequencyResult).
+inline Eigen::MatrixXcd integrate_pressures(const BodyPressures& s, const Eigen::MatrixXcd& p,
+                                            const std::vector<mesh::Point3>& reference_points)
+{
+  CFEBI_REQUIRE(p.rows() == s.n_points(), "pressures have " << p.rows() << " rows for " << s.n_points() << " points");
+  const int nb = static_cast<int>(reference_points.size());
+  Eigen::MatrixXcd f = Eigen::MatrixXcd::Zero(p.cols(), 6 * nb);
+  for (int q = 0; q < s.n_points(); ++q) {
+    const int b = s.body[static_cast<std::size_t>(q)];
+    CFEBI_REQUIRE(b >= 0 && b < nb, "point " << q << " is on body " << b << ", " << nb << " reference points given");
+    const auto gn = generalised_normal(s.points[static_cast<std::size_t>(q)], s.normals[static_cast<std::size_t>(q)],
+                                       reference_points[static_cast<std::size_t>(b)]);
+    const double w = s.weights[static_cast<std::size_t>(q)];
+    for (int i = 0; i < 6; ++i) f.col(6 * b + i) -= (w * gn[static_cast<std::size_t>(i)]) * p.row(q).transpose();
+  }
+  return f;
+}
+
+// ---------------------------------------------------------------------------------------------
+// Compile-time composition (DESIGN §6): CoupledSolver<E, VolumeRule, Green, Symmetry>.
+
+/// The trivial symmetry group: the mesh covers the whole fluid domain. The only group
+/// implemented; reflection groups (DESIGN §5) will be further types of this slot.
+struct NoSymmetry {};
+
+/// A Green's function type the CoupledSolver can build per frequency: GreenFunction, made from
+/// (ν) for deep water (InfiniteDepthGreen) or (ν, depth) for finite depth (FiniteDepthGreen),
+/// with a bie::singular_model overload.
+template <class G>
+concept WaveGreenFunction = green::GreenFunction<G> && (std::constructible_from<G, double> || std::constructible_from<G, double, double>) &&
+                            requires(const G& g) {
+                              { bie::singular_model(g) } -> std::same_as<bie::SingularModel>;
+                            };
+
+/// One type for one composition: element E, FE volume rule, Green's function, symmetry group.
+///
+///   using Solver = hydro::CoupledSolver<element::Hex20, quadrature::TensorRule<quadrature::GaussLegendre<3>, 3>,
+///                                       green::InfiniteDepthGreen>;
+///   const Solver solver(body.mesh, {1.0, 1.0, inf});       // setup, once per geometry
+///   const hydro::FrequencyResult r = solver.solve(nu, headings, {{0, 0, 0}});
+///
+/// It owns the CoupledSystem<E, VolumeRule> and builds Green(ν) or Green(ν, depth) per frequency.
+template <class E, class VolumeRule = fem::DefaultRule<E>, class Green = green::InfiniteDepthGreen, class Symmetry = NoSymmetry>
+class CoupledSolver {
+  static_assert(WaveGreenFunction<Green>,
+                "CoupledSolver<E, VolumeRule, Green, ...>: Green must be a wave Green's function "
+                "(green::GreenFunction, constructible from (nu) or (nu, depth), with bie::singular_model), "
+                "e.g. green::InfiniteDepthGreen or green::FiniteDepthGreen");
+  static_assert(std::same_as<Symmetry, NoSymmetry>,
+                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet (DESIGN §5); "
+                "the only Symmetry is hydro::NoSymmetry");
+
+ public:
+  using System = CoupledSystem<E, VolumeRule>;
+  using GreenFunction = Green;
+  using SymmetryGroup = Symmetry;
+
+  CoupledSolver(const mesh::Mesh<E>& mesh, const WaveConditions& water, SolveStrategy strategy = SolveStrategy::frontal)
+      : water_(checked(water)), system_(mesh, bie::singular_model(green(1.0)), strategy)
+  {
+  }
+
+  const System& system() const { return system_; }
+  const WaveConditions& water() const { return water_; }
+
+  /// The Green's function at ν for this solver's depth.
+  Green green(double nu) const
+  {
+    if constexpr (std::constructible_from<Green, double, double>) {
+      CFEBI_REQUIRE(std::isfinite(water_.depth), "the Green's function type is for finite depth, the water is deep");
+      return Green(nu, water_.depth);
+    } else {
+      CFEBI_REQUIRE(std::isinf(water_.depth), "the Green's function type is for deep water, the depth is " << water_.depth);
+      return Green(nu);
+    }
+  }
+
+  /// solve_frequency at ν = ω²/g (headings in radians, one reference point per body).
+  FrequencyResult solve(double nu, const std::vector<double>& headings,
+                        const std::vector<mesh::Point3>& reference_points) const
+  {
+    CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
+    return solve_frequency(system_, green(nu), nu, headings, reference_points, water_);
+  }
+
+  /// The pressures of a result of this solver (body_pressures on its mesh).
+  BodyPressures pressures(const FrequencyResult& r) const { return body_pressures(system_.mesh(), r, water_); }
+
+ private:
+  static const WaveConditions& checked(const WaveConditions& w)
+  {
+    detail::check_water(w);
+    return w;
+  }
+
+  WaveConditions water_;
+  System system_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // Identity checks, on non-dimensional matrices: entry (i, j) divided by L^{p_i + p_j} with

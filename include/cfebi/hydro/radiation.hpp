@@ -94,8 +94,8 @@ struct RadiationCoefficients {
 
 /// The radiation problem of the six rigid modes of the body in `system` at ν = ω²/g: one
 /// coupled solve with six right-hand sides. `reference` is the centre of the rotations.
-template <class E, class Green>
-RadiationCoefficients radiation(const CoupledSystem<E>& system, const Green& g, double nu,
+template <class E, class VolumeRule, class FaceRule, class Green>
+RadiationCoefficients radiation(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Green& g, double nu,
                                 const mesh::Point3& reference, double density = 1.0,
                                 double gravity = 1.0)
 {
