@@ -107,15 +107,23 @@ class ChebyshevPatches {
   /// the caller reduces several functions, and several tables, with one horizontal add).
   [[gnu::always_inline]] inline void sums(std::size_t p, double u, double v, Batch out[K]) const noexcept
   {
-    using B = Batch;
-    constexpr int H = pad / W;
-    // independent partial sums over the NV rows: FMA chains of NV/P instead of NV (latency-bound otherwise)
-    constexpr int P = K * H >= 8 ? 1 : (K * H >= 4 ? 2 : 4);
     const Bounds& b = bounds_[p];
     alignas(64) double Tu[pad];
     double Tv[NV];
     chebyshev<pad>((u - b.uc) * b.us, Tu);
     chebyshev<NV>((v - b.vc) * b.vs, Tv);
+    sums_T(p, Tu, Tv, out);
+  }
+
+  /// The same with the Chebyshev polynomials given: Tu[0..pad) (64-byte aligned) at the patch's
+  /// u variable, Tv[0..NV) at its v variable (callers share them between patches on equal
+  /// intervals).
+  [[gnu::always_inline]] inline void sums_T(std::size_t p, const double* Tu, const double* Tv, Batch out[K]) const noexcept
+  {
+    using B = Batch;
+    constexpr int H = pad / W;
+    // independent partial sums over the NV rows: FMA chains of NV/P instead of NV (latency-bound otherwise)
+    constexpr int P = K * H >= 8 ? 1 : (K * H >= 4 ? 2 : 4);
     const double* c = coef_.data() + p * static_cast<std::size_t>(K) * NV * pad;
     B acc[P][K][H];
     for (int q = 0; q < P; ++q)
@@ -175,6 +183,17 @@ class ChebyshevPatches {
       }
     for (int k = 0; k < K; ++k) out[k] = acc[k][0] + acc[k][1];
   }
+
+  /// T_0..T_{n−1} at t (as sums uses).
+  template <int n>
+  static void chebyshev_polynomials(double t, double* T) noexcept
+  {
+    chebyshev<n>(t, T);
+  }
+
+  /// The scaled variables of patch p: t = (u − uc)·us ∈ [−1, 1] on the patch, likewise for v.
+  double u_scaled(std::size_t p, double u) const noexcept { return (u - bounds_[p].uc) * bounds_[p].us; }
+  double v_scaled(std::size_t p, double v) const noexcept { return (v - bounds_[p].vc) * bounds_[p].vs; }
 
   /// The K values at (u, v) by patch p.
   void evaluate(std::size_t p, double u, double v, double out[K]) const noexcept
@@ -561,9 +580,17 @@ class FiniteDepthTable {
     const int iR = std::min(static_cast<int>(R * inv_w_R_), n_R_ - 1);
     const int is = std::clamp(static_cast<int>((2.0 * d - a) * inv_w_s_), 0, n_s_ - 1);
     const int iZ = std::min(static_cast<int>(aZ * inv_w_Z_), n_Z_ - 1);
-    qa_.sums(static_cast<std::size_t>(is * n_R_ + iR), -a, R, A);
-    qb_.sums(static_cast<std::size_t>(iZ * n_R_ + iR), aZ, R, Bq);
-    bessel_.sums(static_cast<std::size_t>(iR), R, 0.5, rows + 4);
+    // QA, QB and the Bessel table share the R cell iR (equal bounds): its T_j(R) once
+    const std::size_t pA = static_cast<std::size_t>(is * n_R_ + iR), pB = static_cast<std::size_t>(iZ * n_R_ + iR);
+    alignas(64) double TR[NJ], TA[QTable::pad], TB[QTable::pad];
+    static_assert(NJ >= NR && NJ % 8 == 0, "T_j(R) of the Bessel table serve the Q tables' rows");
+    QTable::chebyshev_polynomials<NJ>(bessel_.u_scaled(static_cast<std::size_t>(iR), R), TR);
+    QTable::chebyshev_polynomials<QTable::pad>(qa_.u_scaled(pA, -a), TA);
+    QTable::chebyshev_polynomials<QTable::pad>(qb_.u_scaled(pB, aZ), TB);
+    const double T1[1] = {1.0};
+    qa_.sums_T(pA, TA, TR, A);
+    qb_.sums_T(pB, TB, TR, Bq);
+    bessel_.sums_T(static_cast<std::size_t>(iR), TR, T1, rows + 4);
     rows[0] = A[0] + Bq[0];
     rows[1] = A[2] + Bq[2];
     rows[2] = A[1];
@@ -646,7 +673,8 @@ class FiniteDepthTable {
   int n_R_ = 1, n_s_ = 1, n_Z_ = 1;
   double w_R_ = 0.0, w_s_ = 0.0, w_Z_ = 0.0;
   double inv_w_R_ = 0.0, inv_w_s_ = 0.0, inv_w_Z_ = 0.0;  // cell index = coordinate × inverse width
-  ChebyshevPatches<NZ, NR, 3> qa_, qb_;
+  using QTable = ChebyshevPatches<NZ, NR, 3>;
+  QTable qa_, qb_;
   ChebyshevPatches<NJ, 1, 2> bessel_;
 };
 
