@@ -16,6 +16,7 @@
 
 #include <array>
 #include <complex>
+#include <limits>
 #include <span>
 
 namespace cfebi::green {
@@ -68,8 +69,18 @@ void evaluate_many(const FiniteDepthGreen& g, std::span<const double> R, std::sp
   const double Rs = g.switch_distance();
   const double Rt = g.tabulated_distance();
   if (Rt >= 0.0) g.table();  // built before the loop (on first use)
+  // FiniteDepthGreen::check for all points in one branch-free pass (NaN fails every comparison);
+  // only if it finds a bad point, check point by point, which throws naming the argument
+  bool valid = true;
+  const double depth = g.depth();
   for (std::size_t p = 0; p < R.size(); ++p) {
-    g.check(R[p], z[p], zeta[p]);
+    const double r = R[p], zp = z[p], zq = zeta[p];
+    valid &= (r >= 0.0) & (r <= std::numeric_limits<double>::max()) & (zp <= 0.0) & (zp >= -depth) & (zq <= 0.0) &
+             (zq >= -depth) & !((r == 0.0) & (zp == zq));
+  }
+  if (!valid)
+    for (std::size_t p = 0; p < R.size(); ++p) g.check(R[p], z[p], zeta[p]);
+  for (std::size_t p = 0; p < R.size(); ++p) {
     if (R[p] <= Rt) {
       push(table_lanes, true, p);
     } else if (R[p] < Rs) {
