@@ -57,6 +57,7 @@ struct Case {
   FrequencyKind frequency_kind = FrequencyKind::omega;
   std::vector<double> frequency_values;  ///< as given (ω [rad/s], T [s] or k [1/m])
   std::vector<double> headings_deg{0.0};
+  bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
 };
 
 namespace detail {
@@ -247,6 +248,15 @@ inline Case parse_case(const std::string& text)
   if (top.has("headings_deg")) {
     c.headings_deg = top.list("headings_deg");
   }
+  if (top.has("output")) {
+    Reader o(top.raw("output"), "output");
+    if (o.has("pressures")) {
+      const auto& v = o.raw("pressures");
+      if (!v.is_boolean()) Reader::fail("output.pressures", "expected true or false, got " + detail::type_name(v));
+      c.write_pressures = v.get<bool>();
+    }
+    o.finish("output has pressures");
+  }
 
   if (!top.has("bodies")) Reader::fail("bodies", "missing");
   const auto& bodies = top.raw("bodies");
@@ -347,7 +357,7 @@ inline Case parse_case(const std::string& text)
                        : "a " + b.shape + " body has shape, its parameters, center, yaw_deg, box, ref_point, mass, cog, inertia");
     c.bodies.push_back(b);
   }
-  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg");
+  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output");
 
   // -- checks that need several keys: the body in the water, the box around the body ----------
   for (const BodySpec& b : c.bodies) {

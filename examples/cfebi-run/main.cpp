@@ -4,6 +4,8 @@
 //        cfebi-run CASE.json --check --write-mesh M.msh   also write the mesh (gmsh MSH 4.1)
 //        cfebi-run CASE.json -o DIR --mesh-level 3 --depth inf
 //                                          override the file's mesh_level / depth ("inf": deep water)
+//        cfebi-run CASE.json -o DIR --pressures   also write DIR/pressures.csv, the body pressures
+//                                          (as the case key "output": {"pressures": true})
 //
 // What:  the case runner of cfebi. A JSON case file (docs/case-file.md) names the water (ρ, g,
 //        depth), the bodies (canonical shapes or gmsh meshes), the mesh level, the frequencies and
@@ -73,11 +75,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
 struct Options {
   std::string case_path, output_dir, write_mesh;
   bool check_only = false;
+  bool pressures = false;
   std::optional<int> mesh_level;
   std::optional<double> depth;
 };
 
-const char* usage = "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh]\n";
+const char* usage =
+    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures]\n";
 
 Options parse_command_line(int argc, char** argv)
 {
@@ -90,6 +94,7 @@ Options parse_command_line(int argc, char** argv)
     };
     if (a == "-o") o.output_dir = value();
     else if (a == "--check") o.check_only = true;
+    else if (a == "--pressures") o.pressures = true;
     else if (a == "--write-mesh") o.write_mesh = value();
     else if (a == "--mesh-level") {
       const std::string v = value();
@@ -380,22 +385,27 @@ BodyPlan mesh_body(const BodySpec& b, const BodyBox& box, const Case& c, double 
 // 5. The sweep: one coupled solve per frequency (hydro::solve_frequency), with 6 right-hand
 //    sides per body (radiation, rotations about each body's reference point) and one per
 //    heading (diffraction); A, B, X (direct) and X (Haskind) in SI units.
+//    With pressures (--pressures or "output": {"pressures": true}) also the hydrodynamic
+//    pressure p = iωρφ at the body rule's points (hydro::body_pressures): per unit displacement
+//    for the radiation modes, incident + scattered per unit wave amplitude for the headings.
 struct FrequencyOut {
   Eigen::MatrixXd added_mass, damping;
   Eigen::MatrixXcd excitation, excitation_haskind;  // n_headings × n_modes
+  std::optional<hydro::BodyPressures> pressures;
   double seconds = 0;
 };
 
 template <class Green>
 FrequencyOut solve_one(const hydro::CoupledSystem<E>& system, const Green& g, const Frequency& f,
-                       const std::vector<mesh::Point3>& refs, const Case& c)
+                       const std::vector<mesh::Point3>& refs, const Case& c, bool pressures)
 {
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<double> headings;
   for (double h : c.headings_deg) headings.push_back(h * pi / 180.0);
   const hydro::WaveConditions water{c.rho, c.g, c.depth};
   const hydro::FrequencyResult r = hydro::solve_frequency(system, g, f.nu, headings, refs, water);
-  FrequencyOut out{r.added_mass, r.damping, r.excitation, r.excitation_haskind, 0};
+  FrequencyOut out{r.added_mass, r.damping, r.excitation, r.excitation_haskind, std::nullopt, 0};
+  if (pressures) out.pressures = hydro::body_pressures(system.mesh(), r, water);
   out.seconds = seconds_since(t0);
   return out;
 }
@@ -651,6 +661,7 @@ int run(const Options& opt)
   if (!std::filesystem::is_directory(dir)) throw CaseError("command line: -o " + opt.output_dir + " is not a directory");
 
   // -- the sweep ------------------------------------------------------------------------------
+  const bool write_pressures = opt.pressures || c.write_pressures;
   std::vector<FrequencyOut> results;
   auto sweep = [&](const auto& make_green) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -660,7 +671,7 @@ int run(const Options& opt)
                  system.surface().n_potential());
     for (std::size_t i = 0; i < freq.size(); ++i) {
       const auto g = make_green(freq[i].nu);
-      results.push_back(solve_one(system, g, freq[i], refs, c));
+      results.push_back(solve_one(system, g, freq[i], refs, c, write_pressures));
       std::fprintf(stderr, "cfebi-run: [%zu/%zu] omega = %.6g rad/s, k = %.6g 1/m: %.1f s\n", i + 1, freq.size(), freq[i].omega,
                    freq[i].wavenumber, results.back().seconds);
     }
@@ -779,6 +790,35 @@ int run(const Options& opt)
   }
   write_text(dir / "motions.csv", mot.str());
   write_text(dir / "hydrostatics.csv", hyd.str());
+  std::filesystem::remove(dir / "pressures.csv");
+  if (write_pressures) {
+    // one row per frequency, problem (radiation mode or diffraction heading) and point
+    std::ofstream pr(dir / "pressures.csv");
+    pr.precision(17);
+    pr << "omega,wavenumber,problem,mode,heading_deg,body,point,x,y,z,nx,ny,nz,weight,p_re,p_im\n";
+    for (std::size_t i = 0; i < freq.size(); ++i) {
+      const hydro::BodyPressures& p = *results[i].pressures;
+      auto rows = [&](const char* problem, const std::string& mode, const std::string& heading, const Eigen::VectorXcd& col) {
+        for (int q = 0; q < p.n_points(); ++q) {
+          const auto& x = p.points[static_cast<std::size_t>(q)];
+          const auto& n = p.normals[static_cast<std::size_t>(q)];
+          pr << freq[i].omega << ',' << freq[i].wavenumber << ',' << problem << ',' << mode << ',' << heading << ','
+             << p.body[static_cast<std::size_t>(q)] << ',' << q << ',' << x[0] << ',' << x[1] << ',' << x[2] << ',' << n[0]
+             << ',' << n[1] << ',' << n[2] << ',' << p.weights[static_cast<std::size_t>(q)] << ',' << col(q).real() << ','
+             << col(q).imag() << '\n';
+        }
+      };
+      for (int m = 0; m < n_modes; ++m) rows("radiation", modes[static_cast<std::size_t>(m)], "", p.radiation.col(m));
+      for (int h = 0; h < nh; ++h) {
+        std::ostringstream heading;
+        heading.precision(17);
+        heading << c.headings_deg[static_cast<std::size_t>(h)];
+        rows("diffraction", "", heading.str(), p.diffraction.col(h));
+      }
+    }
+    pr.close();
+    if (!pr) throw std::runtime_error("cannot write " + (dir / "pressures.csv").string());
+  }
   // results.json last, complete or not at all
   write_text(dir / "results.json.part", out.dump(1) + "\n");
   std::filesystem::rename(dir / "results.json.part", dir / "results.json");

@@ -9,6 +9,8 @@
 //                 [--long-wave motions.csv RADIUS TOL]  at the lowest k: heave ξ3 = 1 ± TOL, pitch ξ5 = −ik ± 5 TOL k
 //                 [--table CSV CASE RADIUS TOL]  A11, B11, A33, B33, |X1|, |X3| against a reference table
 //                 [--energy TOL]       B33, B11 from |X3|², |X1|² at heading 0 (body of revolution)
+//                 [--pressures pressures.csv TOL]  −Σ weight p n over each body's points reproduces the
+//                                      translational X (diffraction rows) and ω²A + iωB (radiation rows)
 //
 // Exit code 0 when every check passes; each failed check is printed.
 
@@ -170,6 +172,85 @@ int main(int argc, char** argv)
                         name, from_x, b, std::abs(from_x - b) / scale, tol);
           check(std::abs(from_x - b) <= tol * scale, line);
         }
+      }
+    } else if (a == "--pressures" && i + 2 < argc) {
+      // pressures.csv (docs/case-file.md): F_i = −Σ_q w_q p(q) n_i(q) over the points of body b,
+      // i = surge, sway, heave of that body (moments need the reference point, not in the CSV)
+      const std::string path = argv[i + 1];
+      const double tol = std::atof(argv[i + 2]);
+      i += 2;
+      std::ifstream t(path);
+      check(static_cast<bool>(t), "pressures.csv " + path + " exists");
+      std::string line;
+      std::getline(t, line);
+      check(line == "omega,wavenumber,problem,mode,heading_deg,body,point,x,y,z,nx,ny,nz,weight,p_re,p_im",
+            "pressures.csv header");
+      // (frequency, column) → forces, column = mode index (radiation) or nm + heading
+      std::map<std::pair<std::size_t, std::size_t>, std::vector<std::complex<double>>> forces;
+      std::size_t rows = 0;
+      while (std::getline(t, line)) {
+        std::vector<std::string> cells;
+        std::size_t start = 0;
+        for (std::size_t p = 0; p <= line.size(); ++p)
+          if (p == line.size() || line[p] == ',') {
+            cells.push_back(line.substr(start, p - start));
+            start = p + 1;
+          }
+        if (cells.size() != 16) {
+          check(false, "pressures.csv row of 16 cells: " + line);
+          break;
+        }
+        ++rows;
+        const double omega = std::stod(cells[0]);
+        std::size_t f = nf;
+        for (std::size_t j = 0; j < nf; ++j)
+          if (std::abs(r["omega"][j].get<double>() - omega) <= 1e-12 * omega) f = j;
+        std::size_t col = nm + nh;
+        if (cells[2] == "radiation") {
+          for (std::size_t m = 0; m < nm; ++m)
+            if (r["modes"][m] == cells[3]) col = m;
+        } else if (cells[2] == "diffraction") {
+          for (std::size_t h = 0; h < nh; ++h)
+            if (std::abs(r["headings_deg"][h].get<double>() - std::stod(cells[4])) < 1e-12) col = nm + h;
+        }
+        if (f == nf || col == nm + nh) {
+          check(false, "pressures.csv row names a frequency, mode or heading of results.json: " + line);
+          break;
+        }
+        auto& v = forces[{f, col}];
+        v.resize(nm);
+        const std::size_t b = std::stoul(cells[5]);
+        const double w = std::stod(cells[13]);
+        const std::complex<double> p(std::stod(cells[14]), std::stod(cells[15]));
+        for (std::size_t k = 0; k < 3; ++k) v[6 * b + k] -= w * std::stod(cells[10 + k]) * p;
+      }
+      check(forces.size() == nf * (nm + nh), "pressures.csv has every frequency, mode and heading (" +
+                                                 std::to_string(rows) + " rows)");
+      // relative to the largest translational force of the same frequency and problem
+      auto reference = [&](std::size_t f, std::size_t col, std::size_t m) {
+        const double omega = r["omega"][f].get<double>();
+        return col < nm ? std::complex<double>(omega * omega * r["added_mass"][f][m][col].get<double>(),
+                                               omega * r["damping"][f][m][col].get<double>())
+                        : x("excitation_re", "excitation_im", f, col - nm, m);
+      };
+      std::map<std::pair<std::size_t, bool>, double> scale;
+      for (const auto& [key, v] : forces)
+        for (std::size_t m = 0; m < nm; ++m)
+          if (m % 6 < 3) {
+            double& s = scale[{key.first, key.second < nm}];
+            s = std::max(s, std::abs(reference(key.first, key.second, m)));
+          }
+      for (const auto& [key, v] : forces) {
+        const auto [f, col] = key;
+        double worst = 0;
+        for (std::size_t m = 0; m < nm; ++m)
+          if (m % 6 < 3) worst = std::max(worst, std::abs(v[m] - reference(f, col, m)));
+        const double sc = scale[{f, col < nm}];
+        char line2[220];
+        std::snprintf(line2, sizeof line2, "frequency %zu, %s %zu: pressures integrate to %s within %.2e (limit %.2e)", f,
+                      col < nm ? "mode" : "heading", col < nm ? col : col - nm, col < nm ? "omega^2 A + i omega B" : "X",
+                      sc > 0 ? worst / sc : 1.0, tol);
+        check(sc > 0 && worst <= tol * sc, line2);
       }
     } else if (a == "--table" && i + 4 < argc) {
       // a reference table with the columns case, ka, A11, B11, A33, B33, X1_abs, X3_abs

@@ -1,7 +1,14 @@
 # Runs cfebi-run on a sample case and checks its results.json with check_results.
 # -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DDATA=tests/data -DSAMPLE=hemisphere|truncated_cylinder
+# The hemisphere is run with --pressures (pressures.csv is checked to integrate to X and
+# ω²A + iωB); the truncated cylinder without it (no pressures.csv must be written).
 file(REMOVE_RECURSE "${OUT}")
-execute_process(COMMAND "${RUNNER}" "${CASE}" -o "${OUT}" RESULT_VARIABLE rc)
+if(SAMPLE STREQUAL "hemisphere")
+  set(extra --pressures)
+else()
+  set(extra)
+endif()
+execute_process(COMMAND "${RUNNER}" "${CASE}" -o "${OUT}" ${extra} RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cfebi-run ${CASE} exited with ${rc}")
 endif()
@@ -17,8 +24,12 @@ if(SAMPLE STREQUAL "hemisphere")
   set(args --frequencies 3 --headings 2 --bodies 1 --long-wave ${OUT}/motions.csv 1.0 0.01
            --hemisphere 1.0 0.01 0.5 0.5861 0.3391 0.6439 0.0987
            --hemisphere 1.0 0.01 1.0 0.4284 0.2484 0.5740 0.3535
-           --symmetric 1e-3 --haskind 0.01 --axisymmetric 1e-3 --energy 0.01)
+           --symmetric 1e-3 --haskind 0.01 --axisymmetric 1e-3 --energy 0.01
+           --pressures ${OUT}/pressures.csv 1e-10)
 else()
+  if(EXISTS "${OUT}/pressures.csv")
+    message(FATAL_ERROR "cfebi-run wrote ${OUT}/pressures.csv without --pressures")
+  endif()
   # eigenfunction matching (tests/reference/truncated_cylinder_emm.py, case "deep": a = T = 1,
   # d = 3) at ka = 0.5 and 1
   set(args --frequencies 2 --headings 1 --bodies 1 --symmetric 1e-3 --haskind 0.01 --energy 0.01
