@@ -182,7 +182,9 @@ TEST_CASE("Finite depth, lifted boxes: point sources, DtN flux error <= 1e-3 at 
   const double depth = 1.0;
   const Case c = GENERATE(Case{"cube-like, nu d = 1", {0.0, 0.0, 0.5, 0.4, 0.6, false}, 1.0, {0.1, 0.05, -0.3}, 0.075},
                           Case{"cube-like, nu d = 4", {0.0, 0.0, 0.5, 0.4, 0.6, false}, 4.0, {0.1, 0.05, -0.3}, 0.05},
-                          Case{"tall, nu d = 2", {0.0, 0.0, 0.3, 0.3, 0.7, false}, 2.0, {0.0, 0.05, -0.45}, 0.0625});
+                          Case{"tall, nu d = 2", {0.0, 0.0, 0.3, 0.3, 0.7, false}, 2.0, {0.0, 0.05, -0.45}, 0.0625},
+                          // 9569 potential dofs at the finest level: ≈ 3 min CPU, 1.7 GB
+                          Case{"flat, nu d = 0.6", {0.3, -0.2, 0.75, 0.5, 0.3, false}, 0.6, {0.5, -0.1, -0.15}, 0.03125});
   INFO(c.name);
   REQUIRE(bie::near_irregular_frequencies(c.box, c.nu, 0.05).empty());
   const green::FiniteDepthGreen g(c.nu, depth);
