@@ -11,7 +11,8 @@
 ///
 /// Forms (an internal choice; all meet the accuracy bar, docs/accuracy.md):
 ///  * νd ≤ 16 and R ≤ d (default): per-frequency Chebyshev tables (detail/fd_table.hpp), built
-///    on first use (≈ 18 ms), ≈ 150–180 ns per G + ∇G, within 2.6e−10 of the bar's scale;
+///    on first use (≈ 17–20 ms), within 2.6e−10 of the bar's scale; per G + ∇G on the box mix of
+///    issue #3 ≈ 140–160 ns point by point, ≈ 60 ns by evaluate_many (finite_depth_batch.hpp);
 ///  * otherwise R ≥ R_s = min(d/4, 24/ν): the eigenfunction series (detail/fd_series.hpp);
 ///  * otherwise R < R_s: the integral form with the deep-water term split off (detail/fd_integral.hpp).
 /// FiniteDepthGreen(ν, d, Tabulation::none) uses only the last two.
@@ -49,7 +50,7 @@ class FiniteDepthGreen {
   using Scalar = double;
 
   /// Whether R ≤ d is served by the per-frequency tables (detail/fd_table.hpp; built on first
-  /// use, ≈ 30 ms, for νd ≤ 16) or by the integral form and the series as without them.
+  /// use, ≈ 20 ms, for νd ≤ 16) or by the integral form and the series as without them.
   enum class Tabulation { automatic, none };
 
   /// ν = ω²/g [1/m] and water depth d [m].
