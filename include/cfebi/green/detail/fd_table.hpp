@@ -186,7 +186,7 @@ class ChebyshevPatches {
 
   /// T_0..T_{n−1} at t (as sums uses).
   template <int n>
-  static void chebyshev_polynomials(double t, double* T) noexcept
+  [[gnu::always_inline]] static inline void chebyshev_polynomials(double t, double* T) noexcept
   {
     chebyshev<n>(t, T);
   }
@@ -207,10 +207,11 @@ class ChebyshevPatches {
   // T_0..T_{n−1} at t: T_{2j} = 2T_j² − 1, T_{2j+1} = 2T_j T_{j+1} − T_1, a dependency chain of
   // depth log2(n) instead of n for the three-term recurrence
   template <int n>
-  static void chebyshev(double t, double* T) noexcept
+  [[gnu::always_inline]] static inline void chebyshev(double t, double* T) noexcept
   {
     T[0] = 1.0;
     if constexpr (n > 1) T[1] = t;
+#pragma GCC unroll 16
     for (int j = 2; j < n; ++j) T[j] = j % 2 == 0 ? 2.0 * T[j / 2] * T[j / 2] - 1.0 : 2.0 * T[j / 2] * T[j / 2 + 1] - t;
   }
 
