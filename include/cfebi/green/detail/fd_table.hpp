@@ -22,10 +22,11 @@
 ///  * QA on cells of (R, z + ζ) ∈ [0, d] × [−2d, 0], QB on (R, |z − ζ|) ∈ [0, d] × [0, d]
 ///    (even in z − ζ; its Z-derivative odd), cell width ≤ min(d/2, 2/k); J0(kR), −kJ1(kR) on the
 ///    same R cells (degree 15).
-/// Cost: per point, the table sums are FMAs on SIMD rows of coefficients (one point at a time,
-/// ≈ 90 8-lane FMAs, reduced together by one horizontal add); the closed forms (S, the logarithm, the
-/// exponentials, the assembly) are written once for double and for xsimd batches, and
-/// evaluate_lanes runs them on width<Arch> points at once (finite_depth_batch.hpp).
+/// Cost: evaluate / smooth sum the tables one point at a time, FMAs on SIMD rows of coefficients
+/// (≈ 130 8-lane FMAs, the eight sums reduced by one horizontal add); evaluate_lanes
+/// (finite_depth_batch.hpp) sums each table on width<Arch> points at once, one broadcast FMA per
+/// coefficient, once per distinct cell among the lanes. The closed forms (S, the logarithm, the
+/// exponentials, the assembly) are written once for double and for xsimd batches.
 /// Valid for νd ≤ max_nu_depth (F, m are tabulated for X ≤ 16, Y ≤ 32) and R ≤ d.
 /// Node values come from detail/fd_integral.hpp (the angle integrals and the node sum).
 
