@@ -22,6 +22,32 @@ using cfebi::green::GreenValue;
 #define CFEBI_SIMD_TAG "[native]"
 #endif
 
+namespace {
+
+// evaluate_many against evaluate point by point: 1e-13 of the bar's scale of G − S, plus the
+// rounding of adding S (|S| may be ≫ |G − S|), 8 ulp of |S|.
+void check_many_equals_scalar(const FiniteDepthGreen& g, double nu, double d, const std::vector<double>& R,
+                              const std::vector<double>& z, const std::vector<double>& zeta)
+{
+  std::vector<GreenValue<double>> out(R.size());
+  cfebi::green::evaluate_many(g, R, z, zeta, out);
+  for (std::size_t p = 0; p < R.size(); ++p) {
+    const GreenValue<double> ref = g.evaluate(R[p], z[p], zeta[p]);
+    const GreenValue<double> s = g.singular(R[p], z[p], zeta[p]);
+    INFO("nu = " << nu << " d = " << d << " R = " << R[p] << " z = " << z[p] << " zeta = " << zeta[p]);
+    const double sv = std::max({std::abs(ref.value - s.value), nu, 1.0 / d});
+    const double sg = std::max({std::abs(ref.d_dR - s.d_dR), std::abs(ref.d_dz - s.d_dz),
+                                std::abs(ref.d_dzeta - s.d_dzeta), nu * nu, 1.0 / (d * d)});
+    const double ulp = 8.0 * 2.2e-16;
+    CHECK(std::abs(out[p].value - ref.value) <= 1e-13 * sv + ulp * std::abs(s.value));
+    CHECK(std::abs(out[p].d_dR - ref.d_dR) <= 1e-13 * sg + ulp * std::abs(s.d_dR));
+    CHECK(std::abs(out[p].d_dz - ref.d_dz) <= 1e-13 * sg + ulp * std::abs(s.d_dz));
+    CHECK(std::abs(out[p].d_dzeta - ref.d_dzeta) <= 1e-13 * sg + ulp * std::abs(s.d_dzeta));
+  }
+}
+
+}  // namespace
+
 TEST_CASE("FiniteDepthGreen SIMD series equals the scalar series lane by lane (" CFEBI_SIMD_LABEL ")",
           "[green][accuracy]" CFEBI_SIMD_TAG)
 {
@@ -75,23 +101,8 @@ TEST_CASE("FiniteDepthGreen batched integral-form node sum equals the scalar sum
         z.push_back(zj);
         zeta.push_back(zetaj);
       }
-    std::vector<GreenValue<double>> out(R.size());
-    cfebi::green::evaluate_many(g, R, z, zeta, out);
-    for (std::size_t p = 0; p < R.size(); ++p) {
-      const GreenValue<double> ref = g.evaluate(R[p], z[p], zeta[p]);
-      const GreenValue<double> s = g.singular(R[p], z[p], zeta[p]);
-      INFO("nu = " << nu << " d = " << d << " R = " << R[p] << " z = " << z[p] << " zeta = " << zeta[p]);
-      // the same terms summed in another order, batch vs scalar J0/J1/exp (≤ 3e-15 relative each),
-      // plus the rounding of adding S (|S| may be ≫ |G − S|): 1e-13 of the bar's scale + 8 ulp of |S|
-      const double sv = std::max({std::abs(ref.value - s.value), nu, 1.0 / d});
-      const double sg = std::max({std::abs(ref.d_dR - s.d_dR), std::abs(ref.d_dz - s.d_dz),
-                                  std::abs(ref.d_dzeta - s.d_dzeta), nu * nu, 1.0 / (d * d)});
-      const double ulp = 8.0 * 2.2e-16;
-      CHECK(std::abs(out[p].value - ref.value) <= 1e-13 * sv + ulp * std::abs(s.value));
-      CHECK(std::abs(out[p].d_dR - ref.d_dR) <= 1e-13 * sg + ulp * std::abs(s.d_dR));
-      CHECK(std::abs(out[p].d_dz - ref.d_dz) <= 1e-13 * sg + ulp * std::abs(s.d_dz));
-      CHECK(std::abs(out[p].d_dzeta - ref.d_dzeta) <= 1e-13 * sg + ulp * std::abs(s.d_dzeta));
-    }
+    // the same terms summed in another order, batch vs scalar J0/J1/exp (≤ 3e-15 relative each)
+    check_many_equals_scalar(g, nu, d, R, z, zeta);
   }
 }
 
@@ -129,25 +140,9 @@ TEST_CASE("FiniteDepthGreen evaluate_many on the tables equals evaluate point by
       zeta.push_back(zetai);
     }
     R.push_back(0.99 * d), z.push_back(-0.5 * d), zeta.push_back(0.0);  // a partial last batch
-    std::vector<GreenValue<double>> out(R.size());
-    cfebi::green::evaluate_many(g, R, z, zeta, out);
-    std::size_t n_tabulated = 0;
-    for (std::size_t p = 0; p < R.size(); ++p) {
-      n_tabulated += R[p] <= d;
-      const GreenValue<double> ref = g.evaluate(R[p], z[p], zeta[p]);
-      const GreenValue<double> s = g.singular(R[p], z[p], zeta[p]);
-      INFO("nu = " << nu << " d = " << d << " R = " << R[p] << " z = " << z[p] << " zeta = " << zeta[p]);
-      // the table sums in another order, batch vs scalar log/exp (a few ulp), the same S:
-      // 1e-13 of the bar's scale of G − S + 8 ulp of |S|
-      const double sv = std::max({std::abs(ref.value - s.value), nu, 1.0 / d});
-      const double sg = std::max({std::abs(ref.d_dR - s.d_dR), std::abs(ref.d_dz - s.d_dz),
-                                  std::abs(ref.d_dzeta - s.d_dzeta), nu * nu, 1.0 / (d * d)});
-      const double ulp = 8.0 * 2.2e-16;
-      CHECK(std::abs(out[p].value - ref.value) <= 1e-13 * sv + ulp * std::abs(s.value));
-      CHECK(std::abs(out[p].d_dR - ref.d_dR) <= 1e-13 * sg + ulp * std::abs(s.d_dR));
-      CHECK(std::abs(out[p].d_dz - ref.d_dz) <= 1e-13 * sg + ulp * std::abs(s.d_dz));
-      CHECK(std::abs(out[p].d_dzeta - ref.d_dzeta) <= 1e-13 * sg + ulp * std::abs(s.d_dzeta));
-    }
+    // the table sums in another order, batch vs scalar log/exp (a few ulp), the same S
+    check_many_equals_scalar(g, nu, d, R, z, zeta);
+    const auto n_tabulated = static_cast<std::size_t>(std::count_if(R.begin(), R.end(), [&](double r) { return r <= d; }));
     CHECK(n_tabulated > R.size() / 2);
     // the smooth part G − S on lanes (detail API) against FiniteDepthGreen::smooth
     const cfebi::green::detail::FiniteDepthTable& table = *g.table();

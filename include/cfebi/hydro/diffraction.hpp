@@ -185,6 +185,28 @@ inline std::vector<std::string> mode_labels(int n_bodies)
 template <class E>
 using BodyQuadrature = quadrature::TensorRule<quadrature::GaussLegendre<E::FaceElement::degree + 2>, E::dim - 1>;
 
+namespace detail {
+/// Calls f(b, face_index, s, w, nodes) at every point q of the face rule Rule on every body face:
+/// b the body's index in `ids`, s the face's surface map at q (s.x, s.unit_normal out of the
+/// fluid element, s.shape), w = weight × area element, nodes the face's mesh nodes.
+template <class E, class Rule, class F>
+void for_each_body_point(const mesh::Mesh<E>& mesh, const std::vector<int>& ids, F&& f)
+{
+  using Face = typename E::FaceElement;
+  for (int fi = 0; fi < static_cast<int>(mesh.boundary_faces.size()); ++fi) {
+    const auto& face = mesh.boundary_faces[static_cast<std::size_t>(fi)];
+    if (face.tag.kind != mesh::BoundaryKind::body) continue;
+    const int b = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), face.tag.body) - ids.begin());
+    const auto x = element::face_coordinates<E>(mesh.element_nodes(face.element), face.local_face);
+    const auto nodes = mesh.face_nodes(face);
+    for (int q = 0; q < Rule::n_points; ++q) {
+      const auto s = element::surface_map<Face>(x, Rule::points[q], face.local_face);
+      f(b, fi, s, Rule::weights[q] * s.area_element, nodes);
+    }
+  }
+}
+}  // namespace detail
+
 /// Q (n_nodes × 6 n_bodies): Q(a, 6b + j) = ∫_{S_B^b} n^B_j N_a dS over the faces of body b,
 /// generalised normal about reference_points[b] (radiation.hpp's body_normal_loads, per body),
 /// by the face rule Rule.
@@ -235,25 +257,17 @@ IncidentWaveData incident_wave_data(const mesh::Mesh<E>& mesh, double nu, const 
   IncidentWaveData out;
   out.load = Eigen::MatrixXcd::Zero(mesh.n_nodes(), nh);
   out.froude_krylov = Eigen::MatrixXcd::Zero(nh, 6 * static_cast<int>(ids.size()));
-  for (const auto& face : mesh.boundary_faces) {
-    if (face.tag.kind != mesh::BoundaryKind::body) continue;
-    const int b = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), face.tag.body) - ids.begin());
-    const auto x = element::face_coordinates<E>(mesh.element_nodes(face.element), face.local_face);
-    const auto nodes = mesh.face_nodes(face);
-    for (int q = 0; q < Rule::n_points; ++q) {
-      const auto s = element::surface_map<Face>(x, Rule::points[q], face.local_face);
-      const double w = Rule::weights[q] * s.area_element;
-      const mesh::Point3 p{s.x[0], s.x[1], s.x[2]};
-      const mesh::Point3 n_body{-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]};
-      const auto gn = generalised_normal(p, n_body, reference_points[static_cast<std::size_t>(b)]);
-      for (int h = 0; h < nh; ++h) {
-        const auto v = waves[static_cast<std::size_t>(h)].evaluate(p);
-        const Complex dn = v.gradient[0] * n_body[0] + v.gradient[1] * n_body[1] + v.gradient[2] * n_body[2];
-        for (int a = 0; a < Face::n_nodes; ++a) out.load(nodes[a], h) += w * s.shape[a] * dn;
-        for (int j = 0; j < 6; ++j) out.froude_krylov(h, 6 * b + j) += w * gn[static_cast<std::size_t>(j)] * v.potential;
-      }
+  detail::for_each_body_point<E, Rule>(mesh, ids, [&](int b, int, const auto& s, double w, const auto& nodes) {
+    const mesh::Point3 p{s.x[0], s.x[1], s.x[2]};
+    const mesh::Point3 n_body{-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]};
+    const auto gn = generalised_normal(p, n_body, reference_points[static_cast<std::size_t>(b)]);
+    for (int h = 0; h < nh; ++h) {
+      const auto v = waves[static_cast<std::size_t>(h)].evaluate(p);
+      const Complex dn = v.gradient[0] * n_body[0] + v.gradient[1] * n_body[1] + v.gradient[2] * n_body[2];
+      for (int a = 0; a < Face::n_nodes; ++a) out.load(nodes[a], h) += w * s.shape[a] * dn;
+      for (int j = 0; j < 6; ++j) out.froude_krylov(h, 6 * b + j) += w * gn[static_cast<std::size_t>(j)] * v.potential;
     }
-  }
+  });
   return out;
 }
 
@@ -401,29 +415,21 @@ BodyPressures body_pressures(const mesh::Mesh<E>& mesh, const FrequencyResult& r
   BodyPressures out;
   std::vector<std::array<double, Face::n_nodes>> shapes;
   std::vector<std::array<int, Face::n_nodes>> face_nodes;
-  for (int fi = 0; fi < static_cast<int>(mesh.boundary_faces.size()); ++fi) {
-    const auto& face = mesh.boundary_faces[static_cast<std::size_t>(fi)];
-    if (face.tag.kind != mesh::BoundaryKind::body) continue;
-    const int b = static_cast<int>(std::lower_bound(ids.begin(), ids.end(), face.tag.body) - ids.begin());
-    const auto x = element::face_coordinates<E>(mesh.element_nodes(face.element), face.local_face);
-    const auto nodes = mesh.face_nodes(face);
-    for (int q = 0; q < Rule::n_points; ++q) {
-      const auto s = element::surface_map<Face>(x, Rule::points[q], face.local_face);
-      out.body.push_back(b);
-      out.face.push_back(fi);
-      out.points.push_back({s.x[0], s.x[1], s.x[2]});
-      out.normals.push_back({-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]});
-      out.weights.push_back(Rule::weights[q] * s.area_element);
-      std::array<double, Face::n_nodes> sh{};
-      std::array<int, Face::n_nodes> nd{};
-      for (int a = 0; a < Face::n_nodes; ++a) {
-        sh[static_cast<std::size_t>(a)] = s.shape[a];
-        nd[static_cast<std::size_t>(a)] = nodes[a];
-      }
-      shapes.push_back(sh);
-      face_nodes.push_back(nd);
+  detail::for_each_body_point<E, Rule>(mesh, ids, [&](int b, int fi, const auto& s, double w, const auto& nodes) {
+    out.body.push_back(b);
+    out.face.push_back(fi);
+    out.points.push_back({s.x[0], s.x[1], s.x[2]});
+    out.normals.push_back({-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]});
+    out.weights.push_back(w);
+    std::array<double, Face::n_nodes> sh{};
+    std::array<int, Face::n_nodes> nd{};
+    for (int a = 0; a < Face::n_nodes; ++a) {
+      sh[static_cast<std::size_t>(a)] = s.shape[a];
+      nd[static_cast<std::size_t>(a)] = nodes[a];
     }
-  }
+    shapes.push_back(sh);
+    face_nodes.push_back(nd);
+  });
   const int np = out.n_points();
   out.radiation = Eigen::MatrixXcd::Zero(np, nm);
   out.incident = Eigen::MatrixXcd::Zero(np, nh);
