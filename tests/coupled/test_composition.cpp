@@ -12,6 +12,7 @@
 #include <cfebi/mesh/shapes.hpp>
 
 #include "support/tolerance.hpp"
+#include "support/unit_hemisphere.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -56,10 +57,7 @@ TEST_CASE("The FE rule is a type slot: 4-point Gauss agrees with the default 3-p
   const double ka = 1.0;
   const bie::Box box{0.0, 0.0, 1.5, 1.5, 1.5, false};
   REQUIRE(bie::near_irregular_frequencies(box, ka, 0.05).empty());
-  mesh::ShapeOptions options;
-  options.level = 1;
-  options.box = {box.half_x, box.half_y, box.depth};
-  const auto body = mesh::hemisphere<element::Hex20>(1.0, options);
+  const auto body = test::unit_hemisphere(box);
   const hydro::WaveConditions water;  // ρ = g = 1, deep
   const green::InfiniteDepthGreen g(ka);
 
@@ -96,10 +94,7 @@ TEST_CASE("CoupledSolver<Hex20, rule, Green> gives solve_frequency's results and
           "[coupled][hydro][property]")
 {
   const double nu = 1.0;
-  mesh::ShapeOptions options;
-  options.level = 1;
-  options.box = {1.5, 1.5, 1.5};
-  const auto body = mesh::hemisphere<element::Hex20>(1.0, options);
+  const auto body = test::unit_hemisphere({0.0, 0.0, 1.5, 1.5, 1.5, false});
   const hydro::WaveConditions water;
   using Solver = hydro::CoupledSolver<element::Hex20, Gauss3, green::InfiniteDepthGreen>;
   const Solver solver(body.mesh, water);
@@ -129,10 +124,7 @@ TEST_CASE("The body rule (degree + 2 Gauss points) integrates N_a n^B_i dS exact
   // × n^B dS of degree 5, times N_a at most 7: 4 points per direction are exact, 3 only for the
   // translations. The rule of solve_frequency and body_pressures therefore agrees with 5 points
   // to round-off; the default face rule (3 points) differs in the rotation columns only.
-  mesh::ShapeOptions options;
-  options.level = 1;
-  options.box = {1.5, 1.5, 1.5};
-  const auto body = mesh::hemisphere<element::Hex20>(1.0, options);
+  const auto body = test::unit_hemisphere({0.0, 0.0, 1.5, 1.5, 1.5, false});
   const std::vector<mesh::Point3> ref{{0.2, -0.1, -0.3}};  // off-centre: every moment is non-zero
   using Face3 = quadrature::TensorRule<quadrature::GaussLegendre<3>, 2>;
   using Face5 = quadrature::TensorRule<quadrature::GaussLegendre<5>, 2>;

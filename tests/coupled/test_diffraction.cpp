@@ -15,6 +15,7 @@
 
 #include "support/read_table.hpp"
 #include "support/tolerance.hpp"
+#include "support/unit_hemisphere.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -67,10 +68,7 @@ PressureIntegrals pressure_integrals(const hydro::FrequencyResult& r, const hydr
 mesh::BodyMesh<element::Hex20> hemisphere_in_box(const bie::Box& box, double ka)
 {
   REQUIRE(bie::near_irregular_frequencies(box, ka, 0.05).empty());
-  mesh::ShapeOptions options;
-  options.level = 1;
-  options.box = {box.half_x, box.half_y, box.depth};
-  return mesh::hemisphere<element::Hex20>(1.0, options);
+  return test::unit_hemisphere(box);
 }
 
 }  // namespace

@@ -48,6 +48,19 @@ bool shape_is(const nlohmann::json& v, const std::vector<std::size_t>& dims, std
   return true;
 }
 
+// The comma-separated cells of one CSV line (no quoting in the runner's files).
+std::vector<std::string> split_csv(const std::string& line)
+{
+  std::vector<std::string> cells;
+  std::size_t start = 0;
+  for (std::size_t p = 0; p <= line.size(); ++p)
+    if (p == line.size() || line[p] == ',') {
+      cells.push_back(line.substr(start, p - start));
+      start = p + 1;
+    }
+  return cells;
+}
+
 }  // namespace
 
 int main(int argc, char** argv)
@@ -189,13 +202,7 @@ int main(int argc, char** argv)
       std::map<std::pair<std::size_t, std::size_t>, std::vector<std::complex<double>>> forces;
       std::size_t rows = 0;
       while (std::getline(t, line)) {
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        for (std::size_t p = 0; p <= line.size(); ++p)
-          if (p == line.size() || line[p] == ',') {
-            cells.push_back(line.substr(start, p - start));
-            start = p + 1;
-          }
+        const std::vector<std::string> cells = split_csv(line);
         if (cells.size() != 16) {
           check(false, "pressures.csv row of 16 cells: " + line);
           break;
@@ -265,13 +272,7 @@ int main(int argc, char** argv)
       std::vector<std::map<std::string, double>> rows;
       while (std::getline(t, line)) {
         if (line.empty() || line[0] == '#') continue;
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        for (std::size_t p = 0; p <= line.size(); ++p)
-          if (p == line.size() || line[p] == ',') {
-            cells.push_back(line.substr(start, p - start));
-            start = p + 1;
-          }
+        const std::vector<std::string> cells = split_csv(line);
         if (header.empty()) {
           header = cells;
           continue;
@@ -324,13 +325,7 @@ int main(int argc, char** argv)
       std::complex<double> heave(NAN, NAN), pitch(NAN, NAN);
       while (std::getline(m, line)) {
         // omega,wavenumber,heading_deg,mode,re,im,...
-        std::vector<std::string> cells;
-        std::size_t start = 0;
-        for (std::size_t p = 0; p <= line.size(); ++p)
-          if (p == line.size() || line[p] == ',') {
-            cells.push_back(line.substr(start, p - start));
-            start = p + 1;
-          }
+        const std::vector<std::string> cells = split_csv(line);
         if (cells.size() < 6 || cells[0] == "omega") continue;
         if (std::abs(std::stod(cells[0]) - omega) > 1e-12 * omega || std::stod(cells[2]) != 0.0) continue;
         const std::complex<double> v(std::stod(cells[4]), std::stod(cells[5]));
