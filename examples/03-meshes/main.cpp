@@ -3,13 +3,16 @@
 // Run:   ./03-meshes                 table for levels 1-3, writes 03-<shape>.vtu (level 1)
 //        ./03-meshes --csv           the same table as CSV
 //        ./03-meshes --levels 4 --hex27 --output /tmp --no-vtu
+//        ./03-meshes --interpolate   Hex20 faces with every node on the sphere (the old fit)
 //
 // What:  for each canonical shape (DESIGN §2: a body inside its own rectangular box), the mesh
 //        size, the worst scaled Jacobian at the element nodes, the submerged volume and the
 //        waterplane area from the wetted body faces (divergence theorem) beside their exact
 //        values, and the largest front of the frontal solver's element ordering.
 // New idea: the geometry is part of the discretisation. Quadratic faces put the body's nodes on
-//        the exact surface, and the volume error falls like h⁴ (docs/validation.md).
+//        the exact surface, and the volume error falls like h⁴ (docs/validation.md); on the
+//        sphere, Hex20's Quad8 faces keep the surface's mean only if their mid-edge nodes move
+//        off it by O(h⁴) (the default mean-preserving fit; --interpolate shows the difference).
 //
 // Sections: 1. options; 2. the shapes; 3. one row per shape and level; 4. the check.
 
@@ -37,6 +40,7 @@ using namespace cfebi::mesh;
 // 1. Options -------------------------------------------------------------------------------
 struct Options {
   bool csv = false, vtu = true, hex27 = false;
+  SurfaceFit fit = SurfaceFit::mean_preserving;  // Hex20 on the sphere (docs/mesh.md)
   int levels = 3;
   std::string output = ".";
 };
@@ -49,10 +53,11 @@ Options parse(int argc, char** argv)
     if (a == "--csv") o.csv = true;
     else if (a == "--no-vtu") o.vtu = false;
     else if (a == "--hex27") o.hex27 = true;
+    else if (a == "--interpolate") o.fit = SurfaceFit::interpolate;
     else if (a == "--levels" && i + 1 < argc) o.levels = std::stoi(argv[++i]);
     else if (a == "--output" && i + 1 < argc) o.output = argv[++i];
     else {
-      std::cerr << "usage: 03-meshes [--csv] [--no-vtu] [--hex27] [--levels N] [--output DIR]\n";
+      std::cerr << "usage: 03-meshes [--csv] [--no-vtu] [--hex27] [--interpolate] [--levels N] [--output DIR]\n";
       std::exit(2);
     }
   }
@@ -63,10 +68,11 @@ Options parse(int argc, char** argv)
 // 2. The shapes -----------------------------------------------------------------------------
 // Each returns the meshed bodies (one box each) at a level; exact values come with them.
 template <class E>
-std::vector<BodyMesh<E>> shape(const std::string& name, int level)
+std::vector<BodyMesh<E>> shape(const std::string& name, int level, SurfaceFit fit)
 {
   ShapeOptions o;
   o.level = level;
+  o.surface_fit = fit;
   if (name == "truncated_cylinder") return {truncated_cylinder<E>(1.0, 0.5, o)};
   if (name == "bottom_mounted_cylinder") {
     o.water_depth = 2.0;
@@ -103,7 +109,7 @@ int max_front_width(const Mesh<E>& m)
 template <class E>
 Row row(const std::string& name, int level, const Options& opt)
 {
-  const auto parts = shape<E>(name, level);
+  const auto parts = shape<E>(name, level, opt.fit);
   const Mesh<E> m = parts.size() == 1 ? parts[0].mesh : combine(parts);
   check_mesh(m);  // Jacobians, box faces, bodies inside, boxes pierce and are disjoint
   Row r;
@@ -148,8 +154,11 @@ int run(const Options& opt)
       std::printf("%s,%d,%d,%d,%.6f,%.17g,%.17g,%.17g,%.17g,%d\n", r.shape.c_str(), r.level, r.nodes, r.elements, r.sj,
                   r.volume, r.volume_exact, r.area, r.area_exact, r.max_front);
   } else {
-    std::printf("%s elements; volume and waterplane area from the wetted faces (divergence theorem)\n\n",
-                E::n_nodes == 20 ? "Hex20" : "Hex27");
+    std::printf("%s elements%s; volume and waterplane area from the wetted faces (divergence theorem)\n\n",
+                E::n_nodes == 20 ? "Hex20" : "Hex27",
+                E::n_nodes != 20                           ? ""
+                : opt.fit == SurfaceFit::mean_preserving ? " (mean-preserving fit on the sphere)"
+                                                           : " (interpolating fit on the sphere)");
     std::printf("%-24s %5s %6s %8s %8s %8s %12s %10s %10s %6s\n", "shape", "level", "arc/4", "nodes", "elements",
                 "sj_nodes", "volume", "rel.err V", "rel.err A", "front");
     for (const auto& r : rows)

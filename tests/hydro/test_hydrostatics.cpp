@@ -24,11 +24,13 @@ struct Exact {
 };
 
 template <class E>
-BodyMesh<E> make(const std::string& shape, int level, Domain d = Domain::full)
+BodyMesh<E> make(const std::string& shape, int level, Domain d = Domain::full,
+                 SurfaceFit fit = SurfaceFit::mean_preserving)
 {
   ShapeOptions o;
   o.level = level;
   o.domain = d;
+  o.surface_fit = fit;
   if (shape == "truncated_cylinder") return truncated_cylinder<E>(1.0, 0.5, o);
   if (shape == "hemisphere") return hemisphere<E>(1.0, o);
   if (shape == "barge") return barge<E>(3.0, 1.0, 0.4, o);
@@ -47,9 +49,9 @@ struct Errors {
   double worst() const { return std::max({volume, area, zb, ixx}); }
 };
 template <class E>
-Errors errors(const std::string& shape, int level)
+Errors errors(const std::string& shape, int level, SurfaceFit fit = SurfaceFit::mean_preserving)
 {
-  const auto b = make<E>(shape, level);
+  const auto b = make<E>(shape, level, Domain::full, fit);
   const auto h = hydrostatics(b.mesh, rho, g);
   REQUIRE(h.size() == 1u);
   const Exact x = exact(shape);
@@ -74,18 +76,34 @@ TEMPLATE_TEST_CASE("hydrostatics of curved bodies converge at fourth order to th
   const double order = std::log(e1.volume / e3.volume) / std::log(double(arcs3) / arcs1);
   INFO("observed order of the volume " << order);
   CHECK(order >= 3.5);  // issue #5: quadratic geometry, O(h^4) measured
-  const bool serendipity_sphere = shape == "hemisphere" && TestType::n_nodes == 20;
-  if (!serendipity_sphere) {
-    CHECK(e1.worst() <= 1e-4);  // issue #5 targets
-    CHECK(e3.worst() <= 1e-6);
-  } else {
-    // Quad8 faces cannot represent the x²y² term of a doubly curved surface: measured volume
-    // errors 1.96e-4 (level 1) and 6.64e-6 (level 3) miss the issue's targets (docs/validation.md);
-    // these bounds only guard the measured values against regressions (+10 %).
-    CHECK(e1.volume <= 2.2e-4);
-    CHECK(e3.volume <= 7.3e-6);
-    CHECK(std::max(e1.area, e1.ixx) <= 1e-4);  // the waterline is a circle of Line3 edges
-    CHECK(std::max(e3.area, e3.ixx) <= 1e-6);
+  CHECK(e1.worst() <= 1e-4);  // issue #5 targets; the Hex20 hemisphere with the default
+  CHECK(e3.worst() <= 1e-6);  // mean-preserving fit: V 2.47e-5 and 8.16e-7 measured
+}
+
+TEST_CASE("Hex20 on the sphere: the interpolating fit misses the targets, the mean-preserving one meets them",
+          "[hydro][accuracy]")
+{
+  // Quad8 faces with every node on the sphere miss the ξ²η² term of its map: the volume error is
+  // 8× Hex27's (docs/validation.md). Measured: 1.956e-4 (level 1), 2.548e-5 (2), 6.641e-6 (3).
+  const Errors i1 = errors<Hex20>("hemisphere", 1, SurfaceFit::interpolate);
+  const Errors i3 = errors<Hex20>("hemisphere", 3, SurfaceFit::interpolate);
+  INFO("interpolate: V " << i1.volume << ", " << i3.volume);
+  CHECK(i1.volume >= 1.9e-4);  // the old geometry is still there, and still misses 1e-4
+  CHECK(i1.volume <= 2.0e-4);
+  CHECK(i3.volume >= 6.5e-6);
+  CHECK(i3.volume <= 6.8e-6);
+  // mean-preserving mid-edge nodes bring it to Hex27's error (2.388e-5, 8.103e-7), within 4 %
+  for (int level : {1, 3}) {
+    const Errors m = errors<Hex20>("hemisphere", level);
+    const Errors q = errors<Hex27>("hemisphere", level);
+    INFO("level " << level << ": Hex20 mean-preserving V " << m.volume << ", Hex27 V " << q.volume);
+    CHECK(m.volume <= 1.05 * q.volume);
+    CHECK(m.volume >= 0.95 * q.volume);
+    // the waterline is not moved, so the waterplane (−∫ f n_z over the closed body surface) is
+    // the same to round-off: area and second moment as with the interpolating fit
+    const Errors i = errors<Hex20>("hemisphere", level, SurfaceFit::interpolate);
+    CHECK(std::abs(m.area - i.area) <= 1e-13);
+    CHECK(std::abs(m.ixx - i.ixx) <= 1e-13);
   }
 }
 
@@ -162,14 +180,16 @@ TEMPLATE_TEST_CASE("the divergence-theorem volume equals the element volume inte
   CFEBI_CHECK_CLOSE(vf[1], h[0].waterplane_area, 1e-12, 0);
 }
 
-TEST_CASE("a quarter mesh gives the hydrostatics of the whole body", "[hydro][property]")
+TEMPLATE_TEST_CASE("a quarter mesh gives the hydrostatics of the whole body", "[hydro][property]", Hex20, Hex27)
 {
   const std::string shape = GENERATE(as<std::string>{}, "truncated_cylinder", "hemisphere", "barge", "horizontal_cylinder");
   INFO(shape);
-  const auto full = hydrostatics(make<Hex27>(shape, 2).mesh, rho, g)[0];
-  const auto quarter = hydrostatics(make<Hex27>(shape, 2, Domain::quarter).mesh, rho, g)[0];
-  const auto half = hydrostatics(make<Hex27>(shape, 2, Domain::half_y).mesh, rho, g)[0];
-  constexpr double tol = 1e-12;  // the same elements, summed in another order
+  const auto full = hydrostatics(make<TestType>(shape, 2).mesh, rho, g)[0];
+  const auto quarter = hydrostatics(make<TestType>(shape, 2, Domain::quarter).mesh, rho, g)[0];
+  const auto half = hydrostatics(make<TestType>(shape, 2, Domain::half_y).mesh, rho, g)[0];
+  // the same elements, summed in another order (Hex20 on the sphere: the mean-preserving fit
+  // moves the symmetry-plane mid-edge nodes as the full mesh does)
+  constexpr double tol = 1e-12;
   for (const auto* h : {&quarter, &half}) {
     CFEBI_CHECK_CLOSE(h->volume, full.volume, tol, 0);
     CFEBI_CHECK_CLOSE(h->waterplane_area, full.waterplane_area, tol, 0);

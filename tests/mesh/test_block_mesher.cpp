@@ -8,7 +8,9 @@
 
 #include <support/tolerance.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
 
 using namespace cfebi::mesh;
 using cfebi::element::Hex20;
@@ -133,6 +135,91 @@ TEST_CASE("a face projected onto a sphere lies on the sphere", "[mesh][property]
   const auto m = mesh_blocks<Hex27>({b}, 1e-10);
   check_jacobians(m);
   for (const auto& x : m.nodes) CHECK(detail::norm(x) >= 0.5 - eps);
+}
+
+TEST_CASE("the mean-preserving fit keeps the Quad8 faces' mean radius on the sphere", "[mesh][property]")
+{
+  // the cube-sphere block of the previous test, radius 1/2, 3 × 3 faces on the sphere
+  Block b;
+  const Surface sphere = Surface::sphere({0, 0, 0}, 0.5);
+  for (int v = 0; v < 8; ++v) {
+    const auto bits = Block::bits(v);
+    const Point3 cube{bits[1] ? 1.0 : -1.0, bits[2] ? 1.0 : -1.0, -1.0};
+    b.vertices[static_cast<std::size_t>(v)] = bits[0] ? cube : sphere.project(cube);
+  }
+  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 1, 0), {0, 0, 0});
+  b.set_arc(detail::corner(0, 0, 1), detail::corner(0, 1, 1), {0, 0, 0});
+  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 0, 1), {0, 0, 0});
+  b.set_arc(detail::corner(0, 1, 0), detail::corner(0, 1, 1), {0, 0, 0});
+  b.faces[0] = sphere;
+  b = b.oriented();
+  b.n_cells = {2, 3, 3};
+  const int f = b.faces[0].kind == Surface::Kind::sphere ? 0 : 1;
+  auto on_sphere = [](const std::vector<Point3>& x) {
+    const bool all = std::all_of(x.begin(), x.end(), [](const Point3& p) { return std::abs(detail::norm(p) - 0.5) < 1e-12; });
+    return BoundaryTag{all ? BoundaryKind::body : BoundaryKind::other, 0, BoxFace::none};
+  };
+  // the sum over the sphere's faces of the reference-face mean of |x(ξ, η)| − 1/2, by 8 × 8
+  // Gauss–Legendre points: the fit restores the sum of the faces' means exactly to leading
+  // order (each face's own mean only where c_f varies slowly; here the cells span 30°)
+  auto mean_radius_error = [&](const auto& m) {
+    using E = typename std::decay_t<decltype(m)>::Element;
+    double total = 0;
+    for (const auto& face : m.faces_of(BoundaryKind::body)) {
+      REQUIRE(face.local_face == f);
+      const auto x = m.element_nodes(face.element);
+      const double g[4] = {0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+      const double w[4] = {0.3626837833783620, 0.3137066478872805, 0.2223810344533745, 0.1012285362903763};
+      double sum = 0;
+      for (int a = 0; a < 8; ++a)
+        for (int c = 0; c < 8; ++c) {
+          const double s = (a < 4 ? -1 : 1) * g[a % 4], t = (c < 4 ? -1 : 1) * g[c % 4];
+          const auto n = E::shape({f == 0 ? -1.0 : 1.0, s, t});
+          Point3 p{0, 0, 0};
+          for (int k = 0; k < E::n_nodes; ++k) p = detail::add(p, detail::scale(n[static_cast<std::size_t>(k)], x[static_cast<std::size_t>(k)]));
+          sum += w[a % 4] * w[c % 4] * (detail::norm(p) - 0.5);
+        }
+      total += sum / 4.0;
+    }
+    return total;
+  };
+  auto m20 = mesh_blocks<Hex20>({b}, 1e-10);
+  tag_boundary(m20, on_sphere);
+  REQUIRE(m20.faces_of(BoundaryKind::body).size() == 9u);
+  const double interpolating = mean_radius_error(m20);
+  const double largest = fit_mean_preserving(m20, {b});
+  const double fitted = mean_radius_error(m20);
+  auto m27 = mesh_blocks<Hex27>({b}, 1e-10);
+  tag_boundary(m27, on_sphere);
+  CHECK(fit_mean_preserving(m27, {b}) == 0.0);  // Hex27 faces interpolate: nothing moves
+  const double quad9 = mean_radius_error(m27);
+  INFO("sum of the faces' mean |x| - R: Quad8 " << interpolating << ", fitted " << fitted << ", Quad9 " << quad9
+                                                       << "; largest shift " << largest);
+  CHECK(std::abs(interpolating) > 5 * std::abs(quad9));  // Quad8 misses the x²y² term
+  CHECK(largest > 0);
+  CHECK(std::abs(fitted - quad9) < 0.05 * std::abs(interpolating - quad9));  // the mean is Quad9's: measured 0.012
+  check_jacobians(m20);
+  // corners stay on the sphere
+  for (const auto& face : m20.faces_of(BoundaryKind::body)) {
+    const auto ids = m20.face_nodes(face);
+    for (std::size_t a = 0; a < 4; ++a) CFEBI_CHECK_CLOSE(detail::norm(m20.nodes[static_cast<std::size_t>(ids[a])]), 0.5, eps, 0);
+  }
+}
+
+TEST_CASE("the mean-preserving fit leaves a swept cylindrical face alone", "[mesh][property]")
+{
+  Block b = annulus_block();
+  b.faces[0] = Surface::cylinder({0, 0, 0}, {0, 0, 1}, 1.0);  // the inner face r = 1
+  b.n_cells = {2, 3, 2};
+  auto m = mesh_blocks<Hex20>({b}, 1e-10);
+  tag_boundary(m, [](const std::vector<Point3>& x) {
+    const bool all = std::all_of(x.begin(), x.end(), [](const Point3& p) { return std::abs(std::hypot(p[0], p[1]) - 1) < 1e-12; });
+    return BoundaryTag{all ? BoundaryKind::body : BoundaryKind::other, 0, BoxFace::none};
+  });
+  REQUIRE(m.faces_of(BoundaryKind::body).size() == 6u);
+  const auto before = m.nodes;
+  CHECK(fit_mean_preserving(m, {b}) <= eps);  // arcs swept along z: c_f = 0 to round-off
+  for (std::size_t i = 0; i < m.nodes.size(); ++i) CHECK(detail::distance(m.nodes[i], before[i]) <= eps);
 }
 
 TEST_CASE("geometric grading gives the requested ratio of last to first cell", "[mesh][property]")

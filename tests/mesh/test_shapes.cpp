@@ -87,11 +87,59 @@ TEMPLATE_TEST_CASE("every canonical mesh is valid in every domain", "[mesh][prop
   if (!b.box.on_seabed) expected.insert(BoxFace::bottom);
   CHECK(sides == expected);
 
+  // corner nodes (the first 4 of a face) on the surface; the other nodes too, except the
+  // mid-edge nodes of Hex20 faces on the sphere, which the mean-preserving fit moves off it
+  double worst_corner = 0, worst_other = 0;
+  for (const auto& f : b.mesh.faces_of(BoundaryKind::body)) {
+    const auto ids = b.mesh.face_nodes(f);
+    for (std::size_t a = 0; a < ids.size(); ++a) {
+      const double err = surface_error(shape, b.mesh.nodes[static_cast<std::size_t>(ids[a])], b.reference_point);
+      (a < 4 ? worst_corner : worst_other) = std::max(a < 4 ? worst_corner : worst_other, err);
+    }
+  }
+  CHECK(worst_corner < on_surface);
+  if (shape == "hemisphere" && TestType::n_nodes == 20) {
+    // δ ≈ 0.013 R θ⁴, θ the cell angle (docs/validation.md: 0.0130–0.0131 at levels 1–4)
+    const double theta = 0.5 * cfebi::pi / b.cells_per_quarter_arc;
+    INFO("largest mid-edge offset " << worst_other << " = " << worst_other / std::pow(theta, 4) << " theta^4");
+    CHECK(worst_other <= 0.015 * std::pow(theta, 4));
+    CHECK(worst_other >= 0.010 * std::pow(theta, 4));
+  } else {
+    CHECK(worst_other < on_surface);
+  }
+}
+
+TEST_CASE("the interpolating surface fit puts every Hex20 body node on the sphere", "[mesh][property]")
+{
+  ShapeOptions o;
+  o.surface_fit = SurfaceFit::interpolate;
+  o.domain = GENERATE(Domain::full, Domain::quarter);
+  const auto b = hemisphere<Hex20>(1.0, o);
   double worst = 0;
   for (const auto& f : b.mesh.faces_of(BoundaryKind::body))
     for (int id : b.mesh.face_nodes(f))
-      worst = std::max(worst, surface_error(shape, b.mesh.nodes[static_cast<std::size_t>(id)], b.reference_point));
+      worst = std::max(worst, surface_error("hemisphere", b.mesh.nodes[static_cast<std::size_t>(id)], b.reference_point));
   CHECK(worst < on_surface);
+  // the default fit moves only body mid-edge nodes that are off the waterline: every other node
+  // is where the interpolating fit puts it
+  o.surface_fit = SurfaceFit::mean_preserving;
+  const auto m = hemisphere<Hex20>(1.0, o);
+  REQUIRE(m.mesh.n_nodes() == b.mesh.n_nodes());
+  std::set<int> movable;
+  for (const auto& f : b.mesh.faces_of(BoundaryKind::body)) {
+    const auto ids = b.mesh.face_nodes(f);
+    for (std::size_t a = 4; a < ids.size(); ++a)
+      if (std::abs(b.mesh.nodes[static_cast<std::size_t>(ids[a])][2]) > 1e-14) movable.insert(ids[a]);
+  }
+  int moved = 0, moved_wrongly = 0;
+  for (int i = 0; i < b.mesh.n_nodes(); ++i) {
+    const double d = detail::distance(b.mesh.nodes[static_cast<std::size_t>(i)], m.mesh.nodes[static_cast<std::size_t>(i)]);
+    moved += d > 0;
+    moved_wrongly += d > 0 && !movable.count(i);
+  }
+  CHECK(moved_wrongly == 0);
+  CHECK(moved == static_cast<int>(movable.size()));
+  CHECK(m.mesh.elements == b.mesh.elements);
 }
 
 TEST_CASE("half and quarter meshes are the full mesh cut by the symmetry planes", "[mesh][property]")

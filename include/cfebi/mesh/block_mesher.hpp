@@ -43,6 +43,9 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <set>
+#include <tuple>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -165,6 +168,32 @@ struct Surface {
     }
     return x;
   }
+
+  /// Unit normal of the surface at (or near) x: the plane normal, the cylinder's radial
+  /// direction, the sphere's radial direction; zero for none.
+  Point3 normal(const Point3& x) const
+  {
+    using namespace detail;
+    switch (kind) {
+      case Kind::none: return {0, 0, 0};
+      case Kind::plane: return axis;
+      case Kind::cylinder: {
+        const Point3 v = sub(x, point);
+        const Point3 r = sub(v, scale(dot(v, axis), axis));
+        const double rn = norm(r);
+        CFEBI_REQUIRE(rn > 0, "the cylinder has no normal on its axis");
+        return scale(1.0 / rn, r);
+      }
+      case Kind::sphere: {
+        const Point3 v = sub(x, point);
+        const double vn = norm(v);
+        CFEBI_REQUIRE(vn > 0, "the sphere has no normal at its centre");
+        return scale(1.0 / vn, v);
+      }
+    }
+    return {0, 0, 0};
+  }
+  bool curved() const { return kind == Kind::cylinder || kind == Kind::sphere; }
 };
 
 /// A hexahedral block (see the file comment for numbering and the map).
@@ -491,6 +520,131 @@ void tag_boundary(Mesh<E>& mesh, Classifier&& classify)
     for (int id : ids) x.push_back(mesh.nodes[static_cast<std::size_t>(id)]);
     face.tag = classify(x);
     mesh.boundary_faces.push_back(face);
+  }
+}
+
+/// How the faces of serendipity elements (Hex20: faces without a centre node) on a curved
+/// block Surface (cylinder, sphere) meet it. Elements with face-centre nodes (Hex27) and linear
+/// ones (Hex8) always interpolate.
+enum class SurfaceFit : std::uint8_t {
+  /// every face node on the surface: a Quad8 face then misses the ξ²η² term of the surface's
+  /// map and sits inside (or outside) it by ≈ c_f (1 − ξ²)(1 − η²), c_f of one sign
+  interpolate,
+  /// corners on the surface; each free mid-edge node moved along the surface normal by O(h⁴)
+  /// so that the faces' mean normal deviation from the surface vanishes to leading order (see
+  /// fit_mean_preserving)
+  mean_preserving
+};
+
+/// Moves the mid-edge nodes of the body faces of `mesh` (built by mesh_blocks<E>(blocks) and
+/// tagged) that lie on curved block Surfaces, so that each face keeps the mean of the surface
+/// it approximates (docs/theory.md, "Meshes and tags"). For a face f, x_c is the block map at the
+/// face centre (where a Quad9 centre node would sit), x₈(0,0) the Quad8 face map's centre,
+/// n the surface normal at x_c and c_f = n·(x_c − x₈(0,0)); the face map differs from the
+/// surface-interpolating Quad9 map by −c_f (1 − ξ²)(1 − η²), whose reference mean is (4/9) c_f.
+/// A mid-edge shape function has reference mean 1/3, so moving the face's mid-edge nodes by δ_e
+/// along n restores the face's mean when Σ_e δ_e = (4/3) c_f. Each face asks this of its free
+/// mid-edge nodes in equal parts, (4/3) c_f / n_free, and a node takes the mean of what its
+/// (one or two) faces ask: exact for every face where c varies slowly, and the sum over the
+/// surface of the restored means is exact whatever c does (each request is counted once).
+/// Fixed (not moved): mid-edge nodes also on another boundary face (free surface, box, a planar
+/// body face) other than a symmetry plane — so the waterline stays where it is, and a half or
+/// quarter mesh moves its symmetry-plane nodes exactly as the full mesh does (the mirror face
+/// asks the same). Swept surfaces (cylinders from arcs and lines) have c_f = 0 to round-off.
+/// The nodes stay shared, so the mesh stays watertight. No-op unless E's faces have 8 nodes.
+/// Returns the largest |δ_e| applied (on a sphere of radius R with cells of angle θ:
+/// ≈ 0.013 R θ⁴, docs/validation.md).
+template <class E>
+double fit_mean_preserving(Mesh<E>& mesh, const std::vector<Block>& blocks)
+{
+  using namespace detail;
+  constexpr auto face_size = std::tuple_size_v<std::decay_t<decltype(E::faces[0])>>;
+  if constexpr (face_size != 8) {
+    return 0.0;
+  } else {
+    std::map<std::pair<int, int>, BoundaryKind> kind_of;  // (element, local face) → tag kind
+    for (const auto& f : mesh.boundary_faces) kind_of[{f.element, f.local_face}] = f.tag.kind;
+    struct CurvedFace {
+      int element, local_face;
+      const Surface* surface;
+      Point3 centre;  // x_c
+    };
+    std::vector<CurvedFace> curved;
+    std::set<std::pair<int, int>> is_curved;
+    int element_offset = 0;
+    for (const Block& b : blocks) {
+      const std::array<int, 3> n = b.n_cells;
+      std::array<std::vector<double>, 3> p;
+      for (int d = 0; d < 3; ++d) p[d] = lattice_parameters(n[d], b.grading[d]);
+      for (int fi = 0; fi < 6; ++fi) {
+        if (!b.faces[fi].curved()) continue;
+        const int d = fi / 2, side = fi % 2;
+        for (int k = 0; k < n[2]; ++k)
+          for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i) {
+              const std::array<int, 3> ijk{i, j, k};
+              if (ijk[d] != (side ? n[d] - 1 : 0)) continue;
+              const int e = element_offset + (k * n[1] + j) * n[0] + i;
+              const auto it = kind_of.find({e, fi});
+              if (it == kind_of.end() || it->second != BoundaryKind::body) continue;
+              std::array<double, 3> q{};
+              for (int a = 0; a < 3; ++a)
+                q[a] = a == d ? (side ? 1.0 : -1.0) : p[a][2 * static_cast<std::size_t>(ijk[a]) + 1];
+              curved.push_back({e, fi, &b.faces[fi], b.map(q[0], q[1], q[2])});
+              is_curved.insert({e, fi});
+            }
+      }
+      element_offset += n[0] * n[1] * n[2];
+    }
+    CFEBI_REQUIRE(element_offset == mesh.n_elements(), "fit_mean_preserving: the mesh was not built from these blocks ("
+                                                           << mesh.n_elements() << " elements, the blocks make "
+                                                           << element_offset << ")");
+    // mid-edge nodes on any other non-symmetry boundary face stay where they are
+    std::set<int> fixed;
+    for (const auto& f : mesh.boundary_faces) {
+      if (is_curved.count({f.element, f.local_face}) || f.tag.kind == BoundaryKind::symmetry_x ||
+          f.tag.kind == BoundaryKind::symmetry_y)
+        continue;
+      for (int id : mesh.face_nodes(f)) fixed.insert(id);
+    }
+    struct Shift {
+      double sum = 0;
+      int count = 0;
+      Point3 normal{0, 0, 0};
+    };
+    std::map<int, Shift> shift;  // mid-edge node → accumulated c_f/3 and normals
+    for (const CurvedFace& cf : curved) {
+      const auto& local = E::faces[static_cast<std::size_t>(cf.local_face)];
+      const auto o = others(cf.local_face / 2);
+      Point3 x8{0, 0, 0};  // the Quad8 face map at the face centre: −¼ Σ corners + ½ Σ mid-edge
+      for (int a : local) {
+        const auto& r = E::reference_nodes[static_cast<std::size_t>(a)];
+        const bool mid = r[o[0]] == 0.0 || r[o[1]] == 0.0;
+        x8 = add(x8, scale(mid ? 0.5 : -0.25, mesh.nodes[static_cast<std::size_t>(mesh.elements[cf.element][a])]));
+      }
+      const double c = dot(cf.surface->normal(cf.centre), sub(cf.centre, x8));
+      std::vector<int> free_mid;
+      for (int a : local) {
+        const auto& r = E::reference_nodes[static_cast<std::size_t>(a)];
+        if (r[o[0]] != 0.0 && r[o[1]] != 0.0) continue;  // a corner
+        const int id = mesh.elements[cf.element][a];
+        if (!fixed.count(id)) free_mid.push_back(id);
+      }
+      for (int id : free_mid) {
+        Shift& s = shift[id];
+        s.sum += 4.0 * c / (3.0 * static_cast<double>(free_mid.size()));
+        ++s.count;
+        s.normal = add(s.normal, cf.surface->normal(mesh.nodes[static_cast<std::size_t>(id)]));
+      }
+    }
+    double largest = 0;
+    for (const auto& [id, s] : shift) {
+      const double delta = s.sum / s.count;
+      Point3& x = mesh.nodes[static_cast<std::size_t>(id)];
+      x = add(x, scale(delta / norm(s.normal), s.normal));
+      largest = std::max(largest, std::abs(delta));
+    }
+    return largest;
   }
 }
 

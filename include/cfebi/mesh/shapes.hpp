@@ -74,6 +74,12 @@ struct ShapeOptions {
   /// for the largest to be at most h (detail::edge_graded_cells); the ring's radial_grading
   /// multiplies in. 1 = uniform (the level's counts); ≥ 1.
   double edge_grading = 1.0;
+  /// Serendipity elements (Hex20) only: how body faces on a doubly curved surface (the
+  /// hemisphere's sphere) meet it. mean_preserving (default) moves their mid-edge nodes off the
+  /// sphere by O(h⁴) so that each face keeps the surface's mean (hemisphere volume error 8× to
+  /// 30× smaller, docs/validation.md); interpolate puts every node on the sphere. Hex27 and the
+  /// other shapes (planes and swept arcs) are the same either way.
+  SurfaceFit surface_fit = SurfaceFit::mean_preserving;
 };
 
 /// A meshed body in its box, with the exact values of the body it approximates (full body,
@@ -301,6 +307,7 @@ BodyMesh<E> finish(const std::vector<Block>& blocks, const ShapeOptions& o, cons
   classify.symmetry_y = o.domain == Domain::half_y || o.domain == Domain::quarter;
   classify.tolerance = 1e-9 * scale_length;
   tag_boundary(r.mesh, classify);
+  if (o.surface_fit == SurfaceFit::mean_preserving) fit_mean_preserving(r.mesh, blocks);
   r.box = box;
   r.domain = o.domain;
   r.body = o.placement.body;
