@@ -58,7 +58,8 @@ TEST_CASE("Floating hemisphere, deep water, Ka = 1: heave and surge against Hulm
   const double a11 = r.added_mass(0, 0) / hemisphere_mass, b11 = r.damping(0, 0) / (hemisphere_mass * r.omega);
   INFO("level 1: heave A " << h.a << " (Hulme 0.4284), B " << h.b << " (0.2484); surge A " << a11
                            << " (0.5740), B " << b11 << " (0.3535)");
-  // Measured at level 1 (1457 nodes): heave A 2.7e-3, B 2.3e-3; surge A 1.6e-3, B 2.6e-4.
+  // Measured at level 1 (1457 nodes, mean-preserving surface fit): heave A 2.7e-3, B 2.0e-3;
+  // surge A 1.5e-3, B 1.4e-4 (interpolating fit: 2.75e-3, 2.3e-3, 1.6e-3, 2.6e-4).
   // The limit 4e-3 covers them plus the table's rounding (5e-5 / 0.25 = 2e-4); a sign error
   // in a load or the force, or a wrong K2, gives O(1).
   CHECK(test::relative_error(h.a, 0.4284) < 4e-3);
@@ -74,7 +75,7 @@ TEST_CASE("Floating hemisphere, deep water, Ka = 1: heave and surge against Hulm
     const double asym_b = (r.damping - r.damping.transpose()).cwiseAbs().maxCoeff() / scale_b;
     INFO("asymmetry A " << asym_a << ", B " << asym_b);
     // The discrete system is symmetric except K2 = −W V⁻¹U, symmetric only up to the
-    // discretisation error of the integral equation: measured 2.3e-6 (A), 7.0e-7 (B).
+    // discretisation error of the integral equation: measured 2.3e-6 (A), 7.1e-7 (B).
     CHECK(asym_a < 1e-4);
     CHECK(asym_b < 1e-4);
     // Radiated energy ω/2 · ξᴴ B ξ ≥ 0 for every motion: the eigenvalues of the symmetric part
@@ -108,7 +109,7 @@ TEST_CASE("Floating hemisphere: heave converges to Hulme from level 1 to 2 in th
   const double ea2 = test::relative_error(h2.a, 0.5861), eb2 = test::relative_error(h2.b, 0.3391);
   INFO("A: " << h1.a << " → " << h2.a << " (errors " << ea1 << " → " << ea2 << "); B: " << h1.b << " → " << h2.b
              << " (errors " << eb1 << " → " << eb2 << ")");
-  // Measured (examples/05-hemisphere --box 1.6): A 5.1e-3 → 5.4e-4, B 2.4e-3 → 1.1e-4. The
+  // Measured (examples/05-hemisphere --box 1.6): A 5.1e-3 → 5.4e-4, B 2.3e-3 → 9.7e-5. The
   // issue's target is ≤ 1 %; a factor 4 for an arc refinement 5/3 is order 2.7 (quadratic
   // elements: 3); 1e-3 is twice the measured level-2 error of A.
   CHECK(ea2 < 1e-3);
