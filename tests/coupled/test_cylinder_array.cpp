@@ -207,9 +207,12 @@ TEST_CASE("Cylinder arrays, ka = 0.2 ... 2: two cylinders at d/a = 1 and 2, four
 {
   std::vector<double> kas;
   for (int j = 2; j <= 20; ++j) kas.push_back(j / 10.0);
-  // measured largest errors (level 1): pair d/a = 1: 9.3e-4, pair d/a = 2: 9.7e-4 (both at
+  // Measured largest errors (level 1): pair d/a = 1: 9.3e-4, pair d/a = 2: 9.7e-4 (both at
   // ka = 2), square: 1.7e-3 (ka = 1.8; 1.4e-3 at ka = 1.4, 7 % below the boxes' (1, 1)
-  // frequency, which the square's asymmetric field sees and a lone cylinder does not)
+  // frequency, which the square's asymmetric field sees and a lone cylinder does not). Above
+  // ka = 1.7 the error grows like 1/(ν_21 − ν) (the (1, 2) and (2, 1) frequencies of the
+  // boxes, ν a = 2.299 at d/a = 1): the table goes on to ka = 2.2, where it is 2.2e-3 (pair)
+  // and 2.6e-3 (square) and the Haskind error 7e-3; the sweep stops at 2 (docs/validation.md §5).
   const std::vector<ArrayCase> cases{{1, 1.0, kas, 2e-3}, {1, 2.0, kas, 2e-3}, {2, 1.0, kas, 3.5e-3}};
   for (const ArrayCase& c : cases) {
     const auto e = run_array(c);

@@ -45,7 +45,7 @@ Configurations (radius a = 1 = rho = g, so X is X/(rho g A a^2) for forces and
 X/(rho g A a^3) for moments):
   config 1: two cylinders at (-2, 0), (2, 0)   (centre distance 4a; boxes 3a x 3a 1a apart);
   config 2: four cylinders at (+-2, +-2), in the order (2,2), (-2,2), (-2,-2), (2,-2);
-d/a in {1, 2}; headings 0 and pi/6; ka = j/10, j = 2, ..., 20 (each the double nearest j/10,
+d/a in {1, 2}; headings 0 and pi/6; ka = j/10, j = 2, ..., 22 (each the double nearest j/10,
 written with repr so that the C++ test reads the same double).
 Writes tests/data/linton_evans.csv: config, n_cyl, d_over_a, ka, nu_a, heading, cyl, x, y,
 surge_re, surge_im, sway_re, sway_im, roll_re, roll_im, pitch_re, pitch_im, and alone_surge_*,
@@ -73,7 +73,7 @@ CONFIGS = {
 }
 DEPTHS = (1.0, 2.0)
 HEADINGS = (0.0, math.pi / 6)
-KAS = [j / 10 for j in range(2, 21)]
+KAS = [j / 10 for j in range(2, 23)]
 
 
 def hankel(n, x):
