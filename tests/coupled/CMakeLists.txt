@@ -1,11 +1,10 @@
 cfebi_add_test(test_coupled SOURCES test_manufactured.cpp test_hemisphere.cpp test_diffraction.cpp test_composition.cpp)
 cfebi_add_test(test_truncated_cylinder SOURCES test_truncated_cylinder.cpp)
-# Work in progress this session (the guards go once the files are committed).
-foreach(t test_cylinder_array test_field)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp)
-    cfebi_add_test(${t} SOURCES ${t}.cpp)
-  endif()
-endforeach()
+cfebi_add_test(test_cylinder_array SOURCES test_cylinder_array.cpp)
+# Work in progress this session (the guard goes once the file is committed).
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_field.cpp)
+  cfebi_add_test(test_field SOURCES test_field.cpp)
+endif()
 
 # Composition errors are compile errors with a sentence: a 2-D rule as CoupledSystem's volume
 # rule (case 1) and an unimplemented symmetry group in CoupledSolver (case 2) must not build.
