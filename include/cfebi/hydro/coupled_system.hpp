@@ -169,6 +169,46 @@ class CoupledSystem {
     return solve_with_coupling(coupling_block(g, nu), nu, loads, strategy_);
   }
 
+  /// solve() that also gives the flux of each solution on S_J, q = V⁻¹ U φ_J (n_flux × n_rhs;
+  /// ∂φ/∂n with n out of the boxes, into V2; face-wise, numbered by surface().element_flux):
+  /// the data of the representation formula outside the boxes (hydro/field.hpp). The map
+  /// D = V⁻¹ U is the one K2 = −W D is built from, so the flux costs one product D φ_J more
+  /// than solve (docs/field-output.md "Cost"); φ is the same as solve's to the last bit.
+  template <class Green>
+  Eigen::MatrixXcd solve_with_flux(const Green& g, double nu, const Eigen::MatrixXcd& loads, Eigen::MatrixXcd& flux) const
+  {
+    check_arguments(nu, loads);
+    const Eigen::MatrixXcd dtn = bie::dirichlet_to_neumann(bie::frequency_operators(surface_, static_, g, nu));
+    const Eigen::MatrixXcd k2 = -(static_.W.template cast<Complex>() * dtn);
+    Eigen::MatrixXcd phi = solve_with_coupling(k2, nu, loads, strategy_);
+    flux = dtn * surface_potentials(phi);
+    return phi;
+  }
+
+  /// The S_J flux q = V⁻¹ U φ_J of given mesh-node potentials (n_nodes × m) at frequency ν,
+  /// recomputed: U and V at ν and one LU of V (for potentials that did not come from
+  /// solve_with_flux; the cost of coupling_block without its product W V⁻¹ U).
+  template <class Green>
+  Eigen::MatrixXcd jump_flux(const Green& g, double nu, const Eigen::MatrixXcd& phi) const
+  {
+    CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
+    CFEBI_REQUIRE(phi.rows() == mesh_.n_nodes(),
+                  "the potentials have " << phi.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
+    const bie::FrequencyOperators f = bie::frequency_operators(surface_, static_, g, nu);
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(f.V);
+    return lu.solve(f.U * surface_potentials(phi));
+  }
+
+  /// The rows of mesh-node values (n_nodes × m) at the S_J surface nodes (n_potential × m).
+  Eigen::MatrixXcd surface_potentials(const Eigen::MatrixXcd& phi) const
+  {
+    CFEBI_REQUIRE(phi.rows() == mesh_.n_nodes(),
+                  "the potentials have " << phi.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
+    Eigen::MatrixXcd out(surface_.n_potential(), phi.cols());
+    for (int j = 0; j < surface_.n_potential(); ++j) out.row(j) = phi.row(surface_.mesh_node[static_cast<std::size_t>(j)]);
+    return out;
+  }
+
   /// The same with K2 already computed (coupling_block(g, nu)) and the strategy chosen here.
   Eigen::MatrixXcd solve_with_coupling(const Eigen::MatrixXcd& k2, double nu, const Eigen::MatrixXcd& loads,
                                        SolveStrategy strategy, SolveProfile* profile = nullptr) const

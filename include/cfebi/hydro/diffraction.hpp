@@ -286,6 +286,11 @@ struct FrequencyResult {
   Eigen::MatrixXcd froude_krylov;        ///< the incident-wave part −iωρ ∫ φ0 n^B_i dS of both
   Eigen::MatrixXcd radiation_potential;    ///< n_nodes × 6 n_bodies, φ_j per unit displacement
   Eigen::MatrixXcd diffraction_potential;  ///< n_nodes × n_headings, scattered φ7 per unit amplitude
+  /// ∂φ_j/∂n and ∂φ7/∂n on S_J (n out of the boxes, into V2), face-wise: n_flux × 6 n_bodies and
+  /// n_flux × n_headings, numbered by the system's surface().element_flux (CoupledSystem::
+  /// solve_with_flux). The data of the field outside the boxes (hydro/field.hpp).
+  Eigen::MatrixXcd radiation_flux;
+  Eigen::MatrixXcd diffraction_flux;
   std::vector<mesh::Point3> reference_points;  ///< centre of body b's rotations
   double density = 0;                          ///< ρ of the solve (the pressures' factor)
 
@@ -341,7 +346,8 @@ FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& sy
   Eigen::MatrixXcd loads(mesh.n_nodes(), nm + nh);
   loads.leftCols(nm) = q.cast<Complex>();
   loads.rightCols(nh) = inc.load;
-  const Eigen::MatrixXcd solution = system.solve(g, nu, loads);
+  Eigen::MatrixXcd flux;
+  const Eigen::MatrixXcd solution = system.solve_with_flux(g, nu, loads, flux);
   const Eigen::MatrixXcd psi = solution.leftCols(nm);
   const Complex i_omega(0, r.omega);
   const Eigen::MatrixXcd qc = q.cast<Complex>();
@@ -351,6 +357,8 @@ FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& sy
   r.damping = water.density * r.omega * qpsi.imag();
   r.radiation_potential = i_omega * psi;
   r.diffraction_potential = solution.rightCols(nh);
+  r.radiation_flux = i_omega * flux.leftCols(nm);
+  r.diffraction_flux = flux.rightCols(nh);
 
   const Complex factor = -i_omega * water.density;  // −iωρ
   r.froude_krylov = factor * inc.froude_krylov;
