@@ -1,10 +1,7 @@
 cfebi_add_test(test_coupled SOURCES test_manufactured.cpp test_hemisphere.cpp test_diffraction.cpp test_composition.cpp)
 cfebi_add_test(test_truncated_cylinder SOURCES test_truncated_cylinder.cpp)
 cfebi_add_test(test_cylinder_array SOURCES test_cylinder_array.cpp)
-# Work in progress this session (the guard goes once the file is committed).
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test_field.cpp)
-  cfebi_add_test(test_field SOURCES test_field.cpp)
-endif()
+cfebi_add_test(test_field SOURCES test_field.cpp)
 
 # Composition errors are compile errors with a sentence: a 2-D rule as CoupledSystem's volume
 # rule (case 1) and an unimplemented symmetry group in CoupledSolver (case 2) must not build.
