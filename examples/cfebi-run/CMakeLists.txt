@@ -32,6 +32,13 @@ if(CFEBI_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/mesh_file
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_mesh_file.cmake)
   set_tests_properties(cfebi-run.mesh_file PROPERTIES LABELS example TIMEOUT 300)
+  # Field output ("output": {"field_points": ...} → field.csv): rows, and B33 from the far field.
+  add_test(NAME cfebi-run.field_points
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/field_points.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/field_points
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_field.cmake)
+  set_tests_properties(cfebi-run.field_points PROPERTIES LABELS example TIMEOUT 300)
   # Irregular frequencies (--check only): the given box 1.5 has ν_11 = 1.5162 (m = n = 1, the
   # even-x/even-y class), within 5 % of k = 1.52, and is reported; the automatic box avoids it.
   add_test(NAME cfebi-run.irregular_given_box

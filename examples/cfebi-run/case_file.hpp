@@ -58,6 +58,8 @@ struct Case {
   std::vector<double> frequency_values;  ///< as given (ω [rad/s], T [s] or k [1/m])
   std::vector<double> headings_deg{0.0};
   bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
+  /// "output": {"field_points": [[x, y, z], ...]}: also write field.csv, the wave field there
+  std::vector<std::array<double, 3>> field_points;
 };
 
 namespace detail {
@@ -255,7 +257,24 @@ inline Case parse_case(const std::string& text)
       if (!v.is_boolean()) Reader::fail("output.pressures", "expected true or false, got " + detail::type_name(v));
       c.write_pressures = v.get<bool>();
     }
-    o.finish("output has pressures");
+    if (o.has("field_points")) {
+      const auto& v = o.raw("field_points");
+      if (!v.is_array()) Reader::fail("output.field_points", "expected a list of points [x, y, z], got " + detail::type_name(v));
+      for (std::size_t i = 0; i < v.size(); ++i) {
+        const std::string key = "output.field_points[" + std::to_string(i) + "]";
+        const auto& p = v[i];
+        if (!p.is_array() || p.size() != 3) Reader::fail(key, "expected a point [x, y, z], got " + detail::type_name(p));
+        std::array<double, 3> x{};
+        for (std::size_t k = 0; k < 3; ++k) {
+          if (!p[k].is_number()) Reader::fail(key, "expected numbers, got " + detail::type_name(p[k]));
+          x[k] = p[k].get<double>();
+          if (!std::isfinite(x[k])) Reader::fail(key, "coordinates must be finite");
+        }
+        if (x[2] > 0) Reader::fail(key, "z = " + num(x[2]) + " is above the free surface z = 0");
+        c.field_points.push_back(x);
+      }
+    }
+    o.finish("output has pressures, field_points");
   }
 
   if (!top.has("bodies")) Reader::fail("bodies", "missing");

@@ -6,6 +6,8 @@
 //                                          override the file's mesh_level / depth ("inf": deep water)
 //        cfebi-run CASE.json -o DIR --pressures   also write DIR/pressures.csv, the body pressures
 //                                          (as the case key "output": {"pressures": true})
+//        with "output": {"field_points": [[x, y, z], ...]} also DIR/field.csv: φ, ∇φ and η at
+//                                          those points (hydro/field.hpp, docs/field-output.md)
 //
 // What:  the case runner of cfebi. A JSON case file (docs/case-file.md) names the water (ρ, g,
 //        depth), the bodies (canonical shapes or gmsh meshes), the mesh level, the frequencies and
@@ -31,6 +33,7 @@
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
 #include <cfebi/io/gmsh.hpp>
 #include <cfebi/mesh/quality.hpp>
@@ -392,6 +395,7 @@ struct FrequencyOut {
   Eigen::MatrixXd added_mass, damping;
   Eigen::MatrixXcd excitation, excitation_haskind;  // n_headings × n_modes
   std::optional<hydro::BodyPressures> pressures;
+  std::optional<hydro::FieldValues> field;  // at the case's field points
   double seconds = 0;
 };
 
@@ -404,8 +408,12 @@ FrequencyOut solve_one(const hydro::CoupledSystem<E>& system, const Green& g, co
   for (double h : c.headings_deg) headings.push_back(h * pi / 180.0);
   const hydro::WaveConditions water{c.rho, c.g, c.depth};
   const hydro::FrequencyResult r = hydro::solve_frequency(system, g, f.nu, headings, refs, water);
-  FrequencyOut out{r.added_mass, r.damping, r.excitation, r.excitation_haskind, std::nullopt, 0};
+  FrequencyOut out{r.added_mass, r.damping, r.excitation, r.excitation_haskind, std::nullopt, std::nullopt, 0};
   if (pressures) out.pressures = hydro::body_pressures(system.mesh(), r, water);
+  if (!c.field_points.empty()) {
+    const std::vector<mesh::Point3> points(c.field_points.begin(), c.field_points.end());
+    out.field = hydro::FluidField(system).evaluate(r, g, water, points);
+  }
   out.seconds = seconds_since(t0);
   return out;
 }
@@ -643,6 +651,18 @@ int run(const Options& opt)
                  "(m = %d, n = %d, %s) of body %d's box: its results may be wrong\n",
                  w.omega, w.frequency_index, 100 * irregular_tolerance, w.irregular_omega, w.f.m, w.f.n,
                  bie::to_string(w.f.symmetry).c_str(), w.box);
+  // -- field points: each must lie in the fluid (checked before any solve)
+  if (!c.field_points.empty()) {
+    const auto surface = bie::extract_surface(combined);
+    const std::vector<mesh::Point3> points(c.field_points.begin(), c.field_points.end());
+    try {
+      hydro::FluidField<E>(combined, surface).classify(points, c.depth);
+    } catch (const cfebi::invalid_argument& e) {
+      const std::string what = e.what();
+      const auto at = what.find("point ");
+      throw CaseError("output.field_points: " + (at == std::string::npos ? what : what.substr(at)));
+    }
+  }
   if (opt.check_only) {
     std::printf("case is valid: %d bodies, %d nodes, %zu frequencies, %d headings, %zu irregular-frequency warnings\n", nb,
                 combined.n_nodes(), freq.size(), nh, warnings.size());
@@ -818,6 +838,40 @@ int run(const Options& opt)
     }
     pr.close();
     if (!pr) throw std::runtime_error("cannot write " + (dir / "pressures.csv").string());
+  }
+  std::filesystem::remove(dir / "field.csv");
+  if (!c.field_points.empty()) {
+    // one row per frequency, problem (radiation mode per unit displacement, or heading: incident
+    // + scattered per unit wave amplitude) and point; η only on z = 0 ("nan" below it)
+    std::ofstream fo(dir / "field.csv");
+    fo.precision(17);
+    fo << "omega,wavenumber,problem,mode,heading_deg,point,x,y,z,region,phi_re,phi_im,u_re,u_im,v_re,v_im,w_re,w_im,eta_re,"
+          "eta_im\n";
+    for (std::size_t i = 0; i < freq.size(); ++i) {
+      const hydro::FieldValues& f = *results[i].field;
+      auto rows = [&](const char* problem, const std::string& mode, const std::string& heading, int col) {
+        for (int q = 0; q < f.n_points(); ++q) {
+          const auto& x = f.points[static_cast<std::size_t>(q)];
+          const Complex eta = f.elevation(q, col);
+          fo << freq[i].omega << ',' << freq[i].wavenumber << ',' << problem << ',' << mode << ',' << heading << ',' << q << ','
+             << x[0] << ',' << x[1] << ',' << x[2] << ','
+             << (f.region[static_cast<std::size_t>(q)] == hydro::FieldRegion::inner ? "inner" : "outer") << ','
+             << f.potential(q, col).real() << ',' << f.potential(q, col).imag();
+          for (std::size_t d = 0; d < 3; ++d) fo << ',' << f.velocity[d](q, col).real() << ',' << f.velocity[d](q, col).imag();
+          if (std::isnan(eta.real())) fo << ",nan,nan\n";
+          else fo << ',' << eta.real() << ',' << eta.imag() << '\n';
+        }
+      };
+      for (int m = 0; m < n_modes; ++m) rows("radiation", modes[static_cast<std::size_t>(m)], "", m);
+      for (int h = 0; h < nh; ++h) {
+        std::ostringstream heading;
+        heading.precision(17);
+        heading << c.headings_deg[static_cast<std::size_t>(h)];
+        rows("diffraction", "", heading.str(), n_modes + h);
+      }
+    }
+    fo.close();
+    if (!fo) throw std::runtime_error("cannot write " + (dir / "field.csv").string());
   }
   // results.json last, complete or not at all
   write_text(dir / "results.json.part", out.dump(1) + "\n");

@@ -268,6 +268,10 @@ TEST_CASE("Field of the floating hemisphere, deep water: manufactured phi and gr
       }
       return std::string("no exception");
     };
+    // classify: the same checks without evaluating (cfebi-run validates its field points so).
+    for (auto r : field.classify(inner_points)) CHECK(r == hydro::FieldRegion::inner);
+    for (auto r : field.classify(near_points)) CHECK(r == hydro::FieldRegion::outer);
+    CHECK_THROWS_WITH(field.classify({{3.0, 0.0, -0.5}, {0.1, 0.0, -0.3}}), Catch::Contains("point 1 (0.1, 0, -0.3)"));
     const std::string in_body = message({0.1, 0.0, -0.3});
     INFO(in_body);
     CHECK(in_body.find("point 1 (0.1, 0, -0.3)") != std::string::npos);

@@ -11,6 +11,10 @@
 //                 [--energy TOL]       B33, B11 from |X3|², |X1|² at heading 0 (body of revolution)
 //                 [--pressures pressures.csv TOL]  −Σ weight p n over each body's points reproduces the
 //                                      translational X (diffraction rows) and ω²A + iωB (radiation rows)
+//                 [--field field.csv TOL]  every frequency, problem and point present; deep water: the
+//                                      heave damping from the far-field elevation, B33 = 2ρg³|c|²/ω⁵
+//                                      with η3 = c H0⁽¹⁾(kR) at the points on z = 0 with kR ≥ 10,
+//                                      equals results.json's B33 within TOL (docs/field-output.md)
 //
 // Exit code 0 when every check passes; each failed check is printed.
 
@@ -259,6 +263,55 @@ int main(int argc, char** argv)
                       sc > 0 ? worst / sc : 1.0, tol);
         check(sc > 0 && worst <= tol * sc, line2);
       }
+    } else if (a == "--field" && i + 2 < argc) {
+      const std::string path = argv[i + 1];
+      const double tol = std::atof(argv[i + 2]);
+      i += 2;
+      std::ifstream t(path);
+      check(static_cast<bool>(t), "field.csv " + path + " exists");
+      std::string line;
+      std::getline(t, line);
+      check(line == "omega,wavenumber,problem,mode,heading_deg,point,x,y,z,region,phi_re,phi_im,u_re,u_im,v_re,v_im,w_re,"
+                    "w_im,eta_re,eta_im",
+            "field.csv header");
+      std::set<std::tuple<double, std::string, std::string, std::size_t>> seen;
+      std::set<std::size_t> points;
+      std::size_t rows = 0, far_points = 0;
+      const double g = r["g"].get<double>();
+      while (std::getline(t, line)) {
+        const std::vector<std::string> cells = split_csv(line);
+        if (cells.size() != 20) {
+          check(false, "field.csv row of 20 cells: " + line);
+          break;
+        }
+        ++rows;
+        const double omega = std::stod(cells[0]), k = std::stod(cells[1]);
+        const std::size_t point = std::stoul(cells[5]);
+        seen.insert({omega, cells[3], cells[4], point});
+        points.insert(point);
+        const double xx = std::stod(cells[6]), yy = std::stod(cells[7]), zz = std::stod(cells[8]), R = std::hypot(xx, yy);
+        if (cells[2] != "radiation" || cells[3] != "body0:heave" || zz != 0 || k * R < 10 || r["depth"] != "infinite") continue;
+        std::size_t f = nf;
+        for (std::size_t j = 0; j < nf; ++j)
+          if (std::abs(r["omega"][j].get<double>() - omega) <= 1e-12 * omega) f = j;
+        if (f == nf) {
+          check(false, "field.csv row names a frequency of results.json: " + line);
+          break;
+        }
+        ++far_points;
+        const std::complex<double> eta(std::stod(cells[18]), std::stod(cells[19]));
+        const std::complex<double> h0(std::cyl_bessel_j(0, k * R), std::cyl_neumann(0, k * R));
+        const double b = 2 * rho * g * g * g * std::norm(eta / h0) / std::pow(omega, 5);
+        const double b33 = r["damping"][f][2][2].get<double>();
+        char text[200];
+        std::snprintf(text, sizeof text, "frequency %zu, point %zu (kR = %.3g): B33 from the far field %.6g, results.json %.6g (%.2e, limit %.2e)",
+                      f, point, k * R, b, b33, std::abs(b - b33) / b33, tol);
+        check(std::abs(b - b33) <= tol * b33, text);
+      }
+      check(rows == nf * (nm + nh) * points.size() && seen.size() == rows,
+            "field.csv has every frequency, mode, heading and point once (" + std::to_string(rows) + " rows, " +
+                std::to_string(points.size()) + " points)");
+      check(r["depth"] != "infinite" || far_points > 0, "field.csv has a far point on z = 0 for the energy check");
     } else if (a == "--table" && i + 4 < argc) {
       // a reference table with the columns case, ka, A11, B11, A33, B33, X1_abs, X3_abs
       // (tests/data/truncated_cylinder_emm.csv: A/(ρa³), B/(ρωa³), |X|/(ρga²), heading 0); error

@@ -26,7 +26,7 @@
 /// Points within 10⁻⁶ × the smallest S_J element of a box count as inside it (the FE
 /// interpolation is used: it is continuous across S_J, the formula jumps there). Bad points
 /// throw cfebi::invalid_argument naming the point: NaN, above z = 0, below the seabed, inside a
-/// box but in no element (inside a body).
+/// box but in no element (inside a body). FluidField::classify makes these checks alone.
 ///
 ///   const hydro::CoupledSolver<element::Hex20> solver(body.mesh, water);
 ///   const hydro::FrequencyResult r = solver.solve(nu, {0.0}, {{0, 0, 0}});
@@ -148,6 +148,23 @@ class FluidField {
 
   /// Points closer than this to a box count as inside it (10⁻⁶ × the smallest S_J element).
   double snap_distance() const { return snap_; }
+
+  /// Where each point would be evaluated, without evaluating: the checks of evaluate (throws
+  /// cfebi::invalid_argument naming a bad point: NaN, above z = 0, below the seabed at `depth`,
+  /// inside a box but in no element). For validating user points before a sweep.
+  std::vector<FieldRegion> classify(std::vector<mesh::Point3> points,
+                                    double depth = std::numeric_limits<double>::infinity()) const
+  {
+    std::vector<FieldRegion> out;
+    for (int p = 0; p < static_cast<int>(points.size()); ++p) {
+      mesh::Point3& x = points[static_cast<std::size_t>(p)];
+      check_point(p, x, depth);
+      const int box = containing_box(x);
+      if (box >= 0) locate(p, x, box);
+      out.push_back(box >= 0 ? FieldRegion::inner : FieldRegion::outer);
+    }
+    return out;
+  }
 
   /// The field of the result's potentials at `points`: columns modes then headings (FieldValues),
   /// elevation (iω/g) φ at the points with z = 0. g must be the solve's Green's function (its ν
