@@ -173,7 +173,7 @@ class CoupledSystem {
   /// ∂φ/∂n with n out of the boxes, into V2; face-wise, numbered by surface().element_flux):
   /// the data of the representation formula outside the boxes (hydro/field.hpp). The map
   /// D = V⁻¹ U is the one K2 = −W D is built from, so the flux costs one product D φ_J more
-  /// than solve (docs/field-output.md "Cost"); φ is the same as solve's to the last bit.
+  /// than solve (docs/field-output.md "The flux on S_J"); K2 and φ are formed as in solve.
   template <class Green>
   Eigen::MatrixXcd solve_with_flux(const Green& g, double nu, const Eigen::MatrixXcd& loads, Eigen::MatrixXcd& flux) const
   {
