@@ -37,6 +37,8 @@ double gradient_norm(const GreenValue<double>& v) { return std::hypot(std::abs(v
 
 }  // namespace
 
+// The untabulated forms (Tabulation::none); the default object with the deep-water table is
+// checked against the same rows in test_infinite_depth_table.cpp.
 TEST_CASE("InfiniteDepthGreen matches the mpmath table over nuR in [0, 1e4], nu(z + zeta) in [-50, 0]",
           "[green][reference]")
 {
@@ -45,7 +47,7 @@ TEST_CASE("InfiniteDepthGreen matches the mpmath table over nuR in [0, 1e4], nu(
   // ν = 1 reproduces the table's inputs exactly; ν = 1/4 and 4 scale them exactly (powers of 2):
   // G − S scales as ν and its gradient as ν².
   for (const double nu : {1.0, 0.25, 4.0}) {
-    const InfiniteDepthGreen g(nu);
+    const InfiniteDepthGreen g(nu, InfiniteDepthGreen::Tabulation::none);
     double worst_value = 0.0, worst_gradient = 0.0;
     for (const auto& row : rows) {
       const double R = row[0] / nu, sum = row[1] / nu;
@@ -131,9 +133,11 @@ TEST_CASE("InfiniteDepthGreen satisfies dG/dz = nu G on z = 0, analytically and 
   }
 }
 
+// untabulated: a difference quotient of tabulated values carries the derivative of the
+// interpolation error (the table's analytic gradient is checked against the forms directly)
 TEST_CASE("InfiniteDepthGreen's gradient matches central differences of its value", "[green][property]")
 {
-  const InfiniteDepthGreen g(1.0);
+  const InfiniteDepthGreen g(1.0, InfiniteDepthGreen::Tabulation::none);
   const double h = 1e-5;  // truncation h²·G''' ~ 1e-10, rounding ε|G|/h ~ 1e-11
   for (const double R : {0.1, 0.24999, 0.25001, 1.0, 7.0, 300.0})
     for (const double z : {-0.05, -0.9, -3.0})
@@ -167,9 +171,10 @@ TEST_CASE("InfiniteDepthGreen far away is the outgoing wave 2 pi i nu e^{nu(z+ze
       }
 }
 
+// the switches of the untabulated forms (the table's edge: test_infinite_depth_table.cpp)
 TEST_CASE("InfiniteDepthGreen is continuous across its internal switches", "[green][property]")
 {
-  const InfiniteDepthGreen g(1.0);
+  const InfiniteDepthGreen g(1.0, InfiniteDepthGreen::Tabulation::none);
   auto jump = [&](double R1, double R2, double z, double zeta) {
     const GreenValue<double> a = g.smooth(R1, z, zeta), b = g.smooth(R2, z, zeta);
     const double dv = std::abs(a.value - b.value) / std::max(std::abs(a.value), 1.0);

@@ -22,16 +22,30 @@
 /// νR ∈ [0, 1e4], ν(z + ζ) ∈ [−50, 0]) is in docs/accuracy.md and asserted by
 /// tests/green/test_infinite_depth.cpp.
 ///
+/// Tabulated (default): for νR ≤ 16 and ν|z + ζ| ≤ 32 the wave part comes from the
+/// frequency-independent table of detail/fd_table.hpp (DeepWaveTable, X = νR, Y = ν|z + ζ|,
+/// ρ = νr1, Λ = ln(ρ + Y): F = I + e^{−Y}Λ and m = −∂(I + Λ)/∂X − X/(ρ + Y), bounded; each patch
+/// fitted on first use, once per process), the logarithms and the imaginary part in closed form:
+///   Re(G − S) = 2ν[F + (1 − e^{−Y})Λ],  ∂/∂R: −2ν²[m + R/(r1 + |z + ζ|)],  ∂/∂z = ∂/∂ζ: 2ν²[F − e^{−Y}Λ].
+/// Elsewhere, and everywhere with Tabulation::none, the forms above. The table's error is
+/// ≤ 1.5e−10 of the bar's scale (against mpmath and the forms: docs/accuracy.md, deep water);
+/// ≈ 110 ns instead of ≈ 900 ns per G + ∇G in its range (docs/performance.md). evaluate_many (below) evaluates
+/// many points in one call (bie::frequency_operators picks it up by ADL).
+///
 ///   cfebi::green::InfiniteDepthGreen g(nu);
 ///   cfebi::green::GreenValue<double> v = g.evaluate(R, z, zeta);   // G and ∂G/∂R, ∂G/∂z, ∂G/∂ζ
 
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
+#include <cfebi/green/detail/bessel.hpp>
 #include <cfebi/green/detail/deep_laplace.hpp>
+#include <cfebi/green/detail/fd_table.hpp>
 #include <cfebi/green/green_value.hpp>
 
 #include <cmath>
 #include <complex>
+#include <limits>
+#include <span>
 
 namespace cfebi::green {
 
@@ -39,20 +53,45 @@ class InfiniteDepthGreen {
  public:
   using Scalar = double;
 
+  /// Whether νR ≤ tabulated_X, ν|z + ζ| ≤ tabulated_Y is served by the frequency-independent
+  /// table (detail/fd_table.hpp, DeepWaveTable) or by the Laplace-integral forms everywhere.
+  enum class Tabulation { automatic, none };
+  static constexpr double tabulated_X = detail::DeepWaveTable::x_max;
+  static constexpr double tabulated_Y = detail::DeepWaveTable::y_max;
+
   /// ν = ω²/g > 0 (the deep-water wavenumber).
-  explicit InfiniteDepthGreen(double nu) : nu_(nu)
+  explicit InfiniteDepthGreen(double nu, Tabulation tabulation = Tabulation::automatic)
+      : nu_(nu), tabulated_(tabulation == Tabulation::automatic)
   {
     CFEBI_REQUIRE(std::isfinite(nu) && nu > 0.0, "wave number nu = " << nu << " must be positive and finite");
+    if (tabulated_) table_ = &detail::DeepWaveTable::instance();
   }
 
   double nu() const noexcept { return nu_; }
+  bool tabulated() const noexcept { return tabulated_; }
 
   /// G with its gradient (∂/∂R, ∂/∂z of the field point, ∂/∂ζ of the source point).
   GreenValue<double> evaluate(double R, double z, double zeta) const
   {
     check(R, z, zeta);
+    return evaluate_unchecked(R, z, zeta);
+  }
+
+  /// evaluate without the argument checks (the caller has checked; evaluate_many).
+  GreenValue<double> evaluate_unchecked(double R, double z, double zeta) const
+  {
     return singular_unchecked(R, z, zeta) + smooth_unchecked(R, z, zeta);
   }
+
+  /// Whether (R, z, ζ) is a valid argument of evaluate (no exception; NaN is not).
+  static bool valid(double R, double z, double zeta) noexcept
+  {
+    return (R >= 0.0) & (R <= std::numeric_limits<double>::max()) & (z <= 0.0) & (z >= -std::numeric_limits<double>::max()) &
+           (zeta <= 0.0) & (zeta >= -std::numeric_limits<double>::max()) & !((R == 0.0) & (z == zeta));
+  }
+
+  /// The argument checks of evaluate (throws naming the argument).
+  static void check_arguments(double R, double z, double zeta) { check(R, z, zeta); }
 
   /// S = 1/r + 1/r1 − 2ν ln(ν(r1 + |z + ζ|)) with its gradient (real).
   GreenValue<double> singular(double R, double z, double zeta) const
@@ -105,6 +144,7 @@ class InfiniteDepthGreen {
   GreenValue<double> smooth_unchecked(double R, double z, double zeta) const
   {
     const double x = nu_ * R, a = -nu_ * (z + zeta);
+    if (tabulated_ && x <= tabulated_X && a <= tabulated_Y) return smooth_tabulated(R, z, zeta);
     const detail::Deep3D w = detail::deep3d_wave(x, a);
     const double wave = 2.0 * pi * std::exp(-a);  // 2π e^{ν(z+ζ)}
     const double nu2 = nu_ * nu_;
@@ -116,9 +156,49 @@ class InfiniteDepthGreen {
     return v;
   }
 
+  // G − S from the table (file comment); νR ≤ tabulated_X, ν|z + ζ| ≤ tabulated_Y, not R = z = ζ = 0
+  GreenValue<double> smooth_tabulated(double R, double z, double zeta) const
+  {
+    const double nu = nu_, a = -(z + zeta);
+    const double X = nu * R, Y = nu * a;
+    const double r1 = std::hypot(R, a);
+    double F = 0.0, m = 0.0;
+    table_->evaluate(X, Y, nu * r1, F, m);
+    if (R == 0.0) m = 0.0;  // m is odd in X: exactly 0 on the axis (the cell fits leave ~1e−13)
+    const double Lam = std::log(nu * (r1 + a));
+    const double e = std::exp(-Y);
+    const double wave = 2.0 * pi * e;
+    const double J0 = detail::bessel_j0(X), J1 = detail::bessel_j1(X);
+    const double nu2 = nu * nu;
+    GreenValue<double> v;
+    v.value = {2.0 * nu * (F - std::expm1(-Y) * Lam), nu * wave * J0};
+    v.d_dR = {-2.0 * nu2 * (m + R / (r1 + a)), -nu2 * wave * J1};
+    v.d_dz = {2.0 * nu2 * (F - e * Lam), nu2 * wave * J0};
+    v.d_dzeta = v.d_dz;
+    return v;
+  }
+
   double nu_;
+  bool tabulated_ = true;
+  const detail::DeepWaveTable* table_ = nullptr;
 };
 
 static_assert(GreenFunction<InfiniteDepthGreen>);
+
+/// G and its gradient at many points (spans of equal length): the arguments checked in one
+/// branch-free pass (point by point, naming the bad argument, only if it finds one), then
+/// evaluate without per-point checks. Same values as g.evaluate point by point (bit-identical).
+inline void evaluate_many(const InfiniteDepthGreen& g, std::span<const double> R, std::span<const double> z,
+                          std::span<const double> zeta, std::span<GreenValue<double>> out)
+{
+  CFEBI_REQUIRE(R.size() == z.size() && R.size() == zeta.size() && R.size() == out.size(),
+                "R, z, zeta and out must have the same length (" << R.size() << ", " << z.size() << ", "
+                                                                 << zeta.size() << ", " << out.size() << ")");
+  bool ok = true;
+  for (std::size_t p = 0; p < R.size(); ++p) ok &= InfiniteDepthGreen::valid(R[p], z[p], zeta[p]);
+  if (!ok)
+    for (std::size_t p = 0; p < R.size(); ++p) InfiniteDepthGreen::check_arguments(R[p], z[p], zeta[p]);
+  for (std::size_t p = 0; p < R.size(); ++p) out[p] = g.evaluate_unchecked(R[p], z[p], zeta[p]);
+}
 
 }  // namespace cfebi::green
