@@ -170,7 +170,7 @@ TEST_CASE("Tabulated InfiniteDepthGreen satisfies dG/dz = nu G on z = 0", "[gree
   }
 }
 
-TEST_CASE("evaluate_many equals evaluate point by point, across the table's edge", "[green][property]")
+TEST_CASE("evaluate_many equals evaluate point by point to round-off, across the table's edge", "[green][property]")
 {
   std::mt19937_64 rng(20261218);
   std::uniform_real_distribution<double> U(0.0, 1.0);
@@ -178,8 +178,17 @@ TEST_CASE("evaluate_many equals evaluate point by point, across the table's edge
     const double nu = 0.8;
     const InfiniteDepthGreen g(nu, tab);
     std::vector<double> R, z, zeta;
+    double worst_v = 0.0, worst_g = 0.0;
+    // first 8 groups of 8 points, each inside one patch of the table (cells and polar rings: the
+    // lanes summed at once), then points straddling the edges
+    for (const double X0 : {0.3, 4.2, 9.1, 14.5, 1e-3, 0.6, 1.7, 1e-7})
+      for (int i = 0; i < 8; ++i) {
+        const bool ring = X0 < 0.5 || X0 == 1.7;
+        const double X = ring ? X0 * (1.0 + 0.02 * i) : X0 + 0.1 * i, Y = ring ? 0.5 * X : 6.3 + 0.2 * i;
+        R.push_back(X / nu), z.push_back(-0.4 * Y / nu), zeta.push_back(-0.6 * Y / nu);
+      }
     // points straddling νR = 16 and ν|z + ζ| = 32, with z = 0, ζ = 0, R = 0 and the source point's
-    // neighbourhood, in random order
+    // neighbourhood, in random order (most groups span several patches: point by point)
     for (int i = 0; i < 403; ++i) {
       const double X = i % 7 == 0 ? 0.0 : (i % 3 == 0 ? 16.0 * (0.98 + 0.04 * U(rng)) : 40.0 * U(rng) * U(rng));
       const double Y = i % 5 == 0 ? 32.0 * (0.98 + 0.04 * U(rng)) : 36.0 * U(rng) * U(rng);
@@ -194,9 +203,26 @@ TEST_CASE("evaluate_many equals evaluate point by point, across the table's edge
                     std::span<const double>(zeta.data(), n), std::span<GreenValue<double>>(out));
       for (std::size_t p = 0; p < n; ++p) {
         INFO("point " << p << " R = " << R[p] << " z = " << z[p] << " zeta = " << zeta[p]);
-        CHECK(identical(out[p], g.evaluate(R[p], z[p], zeta[p])));
+        const GreenValue<double> v = g.evaluate(R[p], z[p], zeta[p]);
+        const bool in = nu * R[p] <= InfiniteDepthGreen::tabulated_X && -nu * (z[p] + zeta[p]) <= InfiniteDepthGreen::tabulated_Y;
+        if (tab == Tab::none || !in) {
+          CHECK(identical(out[p], v));  // the same scalar code
+        } else {
+          // the closed forms on batches (xsimd log, exp, the batch J0, J1; S summed in another
+          // order): round-off of the terms, ≤ a few ulp of |S| + the scale of G − S
+          const GreenValue<double> s = g.singular(R[p], z[p], zeta[p]);
+          const double sv = std::max(std::abs(v.value - s.value), nu) + std::abs(s.value);
+          const double sg = std::max(std::hypot(std::abs(v.d_dR - s.d_dR), std::abs(v.d_dz - s.d_dz)), nu * nu) +
+                            std::hypot(std::abs(s.d_dR), std::abs(s.d_dz));
+          worst_v = std::max(worst_v, std::abs(out[p].value - v.value) / sv);
+          worst_g = std::max({worst_g, std::abs(out[p].d_dR - v.d_dR) / sg, std::abs(out[p].d_dz - v.d_dz) / sg,
+                              std::abs(out[p].d_dzeta - v.d_dzeta) / sg});
+        }
       }
     }
+    if (print_accuracy()) std::printf("evaluate_many vs evaluate: max %.2e (value), %.2e (gradient)\n", worst_v, worst_g);
+    CHECK(worst_v <= 1e-14);
+    CHECK(worst_g <= 1e-14);
   }
 }
 

@@ -40,8 +40,12 @@
 #include <cfebi/green/detail/bessel.hpp>
 #include <cfebi/green/detail/deep_laplace.hpp>
 #include <cfebi/green/detail/fd_table.hpp>
+#include <cfebi/green/detail/fd_series_batch.hpp>
 #include <cfebi/green/green_value.hpp>
+#include <cfebi/simd/batch.hpp>
+#include <cfebi/special/bessel_batch.hpp>
 
+#include <array>
 #include <cmath>
 #include <complex>
 #include <limits>
@@ -185,11 +189,69 @@ class InfiniteDepthGreen {
 
 static_assert(GreenFunction<InfiniteDepthGreen>);
 
+namespace detail {
+
+/// G and its gradient at simd::width<Arch> points, all in the table's range (InfiniteDepthGreen's
+/// file comment), written to out at offset 0: F and m summed on all lanes at once when they share
+/// a patch of the table (else point by point), the closed forms
+/// (S, the logarithm, the exponentials, J0 and J1) on batches. Same values as evaluate to round-off.
+template <class Arch>
+void deep_table_lanes(double nu, const DeepWaveTable& table, const double* R_in, const double* z_in,
+                      const double* zeta_in, const GreenArrays& out)
+{
+  using B = simd::Batch<Arch>;
+  constexpr std::size_t W = simd::width<Arch>;
+  const B R = simd::load<Arch>(R_in), z = simd::load<Arch>(z_in), zeta = simd::load<Arch>(zeta_in);
+  const B a = -(z + zeta), Z = z - zeta;
+  const B r1 = sqrt(R * R + a * a), r = sqrt(R * R + Z * Z);
+  const B X = nu * R, Y = nu * a, rho = nu * r1;
+  alignas(64) double xs[W], ys[W], rs[W], Fs[W], ms[W];
+  X.store_aligned(xs), Y.store_aligned(ys), rho.store_aligned(rs);
+  // all lanes in one patch of the table (neighbouring Gauss points, usually): summed on all lanes
+  // at once; else point by point
+  const int id = DeepWaveTable::patch_id(xs[0], ys[0], rs[0]);
+  bool one_patch = id >= 0;
+  for (std::size_t i = 1; i < W; ++i) one_patch = one_patch && DeepWaveTable::patch_id(xs[i], ys[i], rs[i]) == id;
+  B F, m;
+  if (one_patch) {
+    B fm[2];
+    table.template lanes<Arch>(id, X, Y, rho, fm);
+    F = fm[0], m = fm[1];
+  } else {
+    for (std::size_t i = 0; i < W; ++i) table.evaluate(xs[i], ys[i], rs[i], Fs[i], ms[i]);
+    F = B::load_aligned(Fs), m = B::load_aligned(ms);
+  }
+  m = simd::select(R == B(0.0), B(0.0), m);  // odd in X: 0 on the axis
+  const B s = r1 + a;  // r1 + |z + ζ| > 0 (R = 0 with z = ζ = 0 is excluded)
+  const B Lam = log(nu * s);
+  const B e = exp(-Y);
+  const B wave = (2.0 * pi) * e;
+  const B J0 = special::bessel_j0<Arch>(X), J1 = special::bessel_j1<Arch>(X);
+  const double nu2 = nu * nu;
+  const B i0 = B(1.0) / r, i1 = B(1.0) / r1;
+  const B i03 = i0 * i0 * i0, i13 = i1 * i1 * i1;
+  const B dz_wave = (2.0 * nu2) * (F - e * Lam);
+  const B dz_common = dz_wave + a * i13 + (2.0 * nu) * i1;  // ∂/∂z of 1/r1 and −2νΛ, and the wave part
+  simd::store(out.value_re, i0 + i1 - (2.0 * nu) * Lam + (2.0 * nu) * (F - expm1(-Y) * Lam));
+  simd::store(out.value_im, nu * wave * J0);
+  simd::store(out.dR_re, -R * (i03 + i13) - (2.0 * nu) * R / (r1 * s) - (2.0 * nu2) * (m + R / s));
+  simd::store(out.dR_im, -nu2 * wave * J1);
+  simd::store(out.dz_re, dz_common - Z * i03);
+  simd::store(out.dzeta_re, dz_common + Z * i03);
+  simd::store(out.dz_im, nu2 * wave * J0);
+  simd::store(out.dzeta_im, nu2 * wave * J0);
+}
+
+}  // namespace detail
+
 /// G and its gradient at many points (spans of equal length): the arguments checked in one
-/// branch-free pass (point by point, naming the bad argument, only if it finds one), then
-/// evaluate without per-point checks. Same values as g.evaluate point by point (bit-identical).
-inline void evaluate_many(const InfiniteDepthGreen& g, std::span<const double> R, std::span<const double> z,
-                          std::span<const double> zeta, std::span<GreenValue<double>> out)
+/// branch-free pass (point by point, naming the bad argument, only if it finds one); the points
+/// in the table's range simd::width<Arch> at a time (detail::deep_table_lanes), the others by
+/// evaluate without per-point checks. Same values as g.evaluate point by point to round-off
+/// (tests/green/test_infinite_depth_table.cpp).
+template <class Arch = simd::DefaultArch>
+void evaluate_many(const InfiniteDepthGreen& g, std::span<const double> R, std::span<const double> z,
+                   std::span<const double> zeta, std::span<GreenValue<double>> out)
 {
   CFEBI_REQUIRE(R.size() == z.size() && R.size() == zeta.size() && R.size() == out.size(),
                 "R, z, zeta and out must have the same length (" << R.size() << ", " << z.size() << ", "
@@ -198,7 +260,40 @@ inline void evaluate_many(const InfiniteDepthGreen& g, std::span<const double> R
   for (std::size_t p = 0; p < R.size(); ++p) ok &= InfiniteDepthGreen::valid(R[p], z[p], zeta[p]);
   if (!ok)
     for (std::size_t p = 0; p < R.size(); ++p) InfiniteDepthGreen::check_arguments(R[p], z[p], zeta[p]);
-  for (std::size_t p = 0; p < R.size(); ++p) out[p] = g.evaluate_unchecked(R[p], z[p], zeta[p]);
+  if (!g.tabulated()) {
+    for (std::size_t p = 0; p < R.size(); ++p) out[p] = g.evaluate_unchecked(R[p], z[p], zeta[p]);
+    return;
+  }
+  constexpr std::size_t W = simd::width<Arch>;
+  const detail::DeepWaveTable& table = detail::DeepWaveTable::instance();
+  std::array<std::array<double, W>, 8> res{};
+  const detail::GreenArrays arrays{res[0].data(), res[1].data(), res[2].data(), res[3].data(),
+                                   res[4].data(), res[5].data(), res[6].data(), res[7].data()};
+  alignas(64) std::array<double, W> lr{}, lz{}, lzeta{};
+  std::array<std::size_t, W> index{};
+  std::size_t n = 0;
+  auto flush = [&] {
+    for (std::size_t i = n; i < W; ++i) lr[i] = lr[n - 1], lz[i] = lz[n - 1], lzeta[i] = lzeta[n - 1];
+    detail::deep_table_lanes<Arch>(g.nu(), table, lr.data(), lz.data(), lzeta.data(), arrays);
+    for (std::size_t i = 0; i < n; ++i) {
+      GreenValue<double>& o = out[index[i]];
+      o.value = {res[0][i], res[1][i]};
+      o.d_dR = {res[2][i], res[3][i]};
+      o.d_dz = {res[4][i], res[5][i]};
+      o.d_dzeta = {res[6][i], res[7][i]};
+    }
+    n = 0;
+  };
+  const double nu = g.nu();
+  for (std::size_t p = 0; p < R.size(); ++p) {
+    if (nu * R[p] <= InfiniteDepthGreen::tabulated_X && -nu * (z[p] + zeta[p]) <= InfiniteDepthGreen::tabulated_Y) {
+      lr[n] = R[p], lz[n] = z[p], lzeta[n] = zeta[p], index[n] = p;
+      if (++n == W) flush();
+    } else {
+      out[p] = g.evaluate_unchecked(R[p], z[p], zeta[p]);
+    }
+  }
+  if (n > 0) flush();
 }
 
 }  // namespace cfebi::green
