@@ -134,9 +134,10 @@ int main(int argc, char** argv)
   // 2. The box: least volume with every requested ka ≥ 5 % from every irregular frequency.
   const bie::BodyExtent body{0.0, 0.0, 1.0, 1.0, 1.0};
   bie::BoxProposalOptions bo;
-  // A clearance of 0.25 a leaves one element across the ring between the cube-sphere core and
-  // the box at every level, and the error then stalls at 0.2-0.4 %; from 0.5 a the mesh
-  // refines everywhere with the level (docs/validation.md, section 6).
+  // The clearance 0.5 a dates from when the mesh's cube-sphere shell was one cell thick at the
+  // cube's corners and the error stalled at 0.2-0.4 % in the box 1.25 (clearance 0.25 a). With
+  // the mesher's shell rule both boxes converge and agree to 3e-5 at level 2 (docs/mesh.md,
+  // docs/validation.md section 6); the larger box is kept as the default.
   bo.min_gap = 0.5;
   auto proposal = bie::propose_box(body, kas, bo);
   if (box_size > 0) {

@@ -58,14 +58,15 @@ TEST_CASE("Floating hemisphere, deep water, Ka = 1: heave and surge against Hulm
   const double a11 = r.added_mass(0, 0) / hemisphere_mass, b11 = r.damping(0, 0) / (hemisphere_mass * r.omega);
   INFO("level 1: heave A " << h.a << " (Hulme 0.4284), B " << h.b << " (0.2484); surge A " << a11
                            << " (0.5740), B " << b11 << " (0.3535)");
-  // Measured at level 1 (1457 nodes, mean-preserving surface fit): heave A 2.7e-3, B 2.0e-3;
-  // surge A 1.5e-3, B 1.4e-4 (interpolating fit: 2.75e-3, 2.3e-3, 1.6e-3, 2.6e-4).
-  // The limit 4e-3 covers them plus the table's rounding (5e-5 / 0.25 = 2e-4); a sign error
-  // in a load or the force, or a wrong K2, gives O(1).
-  CHECK(test::relative_error(h.a, 0.4284) < 4e-3);
-  CHECK(test::relative_error(h.b, 0.2484) < 4e-3);
-  CHECK(test::relative_error(a11, 0.5740) < 4e-3);
-  CHECK(test::relative_error(b11, 0.3535) < 4e-3);
+  // Measured at level 1 (1927 nodes, two cells across the cube-sphere shell, mean-preserving
+  // surface fit): heave A 4.5e-4, B 3.0e-4; surge A 3.1e-4, B 7.8e-5 (with one shell cell,
+  // 1457 nodes: 2.7e-3, 2.0e-3, 1.5e-3, 1.4e-4; docs/mesh.md). The limit 1e-3 covers them plus
+  // the table's rounding (5e-5 / 0.25 = 2e-4); a sign error in a load or the force, or a wrong
+  // K2, gives O(1).
+  CHECK(test::relative_error(h.a, 0.4284) < 1e-3);
+  CHECK(test::relative_error(h.b, 0.2484) < 1e-3);
+  CHECK(test::relative_error(a11, 0.5740) < 1e-3);
+  CHECK(test::relative_error(b11, 0.3535) < 1e-3);
 
   SECTION("A and B are symmetric, B is positive semi-definite, surge equals sway")
   {
@@ -97,9 +98,8 @@ TEST_CASE("Floating hemisphere, deep water, Ka = 1: heave and surge against Hulm
 TEST_CASE("Floating hemisphere: heave converges to Hulme from level 1 to 2 in the box 1.6 (slow)",
           "[coupled][hydro][slow]")
 {
-  // In the small box the ring between the mesh's cube-sphere core and the box stays one element
-  // thick at every level and the error stalls near 2e-3 (docs/validation.md); with clearance
-  // 0.6 a the whole mesh refines with the level.
+  // Clearance 0.6 a: every region of the mesh refines with the level. (The stall near 2e-3 once
+  // seen in the box 1.25 was the cube-sphere shell, one cell thick at its corners; docs/mesh.md.)
   const bie::Box big{0.0, 0.0, 1.6, 1.6, 1.6, false};
   const double ka = 0.5;  // Hulme: 0.5861, 0.3391
   REQUIRE(bie::near_irregular_frequencies(big, ka, 0.05).empty());
@@ -109,11 +109,12 @@ TEST_CASE("Floating hemisphere: heave converges to Hulme from level 1 to 2 in th
   const double ea2 = test::relative_error(h2.a, 0.5861), eb2 = test::relative_error(h2.b, 0.3391);
   INFO("A: " << h1.a << " → " << h2.a << " (errors " << ea1 << " → " << ea2 << "); B: " << h1.b << " → " << h2.b
              << " (errors " << eb1 << " → " << eb2 << ")");
-  // Measured (examples/05-hemisphere --box 1.6): A 5.1e-3 → 5.4e-4, B 2.3e-3 → 9.7e-5. The
-  // issue's target is ≤ 1 %; a factor 4 for an arc refinement 5/3 is order 2.7 (quadratic
-  // elements: 3); 1e-3 is twice the measured level-2 error of A.
+  // Measured (examples/05-hemisphere --box 1.6, 1927 → 9393 nodes): A 6.9e-4 → 8.9e-5,
+  // B 1.4e-4 → 1.2e-4. A factor 4 for an arc refinement 5/3 is order 2.7 (quadratic elements:
+  // 3). B is within the table's rounding (5e-5 / 0.3391 = 1.5e-4) at both levels, so only its
+  // size is asserted: 3e-4 is twice that rounding. 1e-3 is the issue's target divided by 10.
   CHECK(ea2 < 1e-3);
-  CHECK(eb2 < 1e-3);
+  CHECK(eb1 < 3e-4);
+  CHECK(eb2 < 3e-4);
   CHECK(ea2 < ea1 / 4);
-  CHECK(eb2 < eb1 / 4);
 }

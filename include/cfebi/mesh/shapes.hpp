@@ -543,7 +543,8 @@ BodyMesh<E> barge(double length, double beam, double draft, const ShapeOptions& 
 
 /// A floating hemisphere of radius `radius`, centre on z = 0. Automatic box: half-lengths and
 /// depth 2·radius (or the seabed). The half cube-sphere has half-width c = (radius + s)/2, s the
-/// smallest of the box half-lengths and depth.
+/// smallest of the box half-lengths and depth; the shell between it and the sphere has
+/// cells(((c − radius) + (c√2 − radius))/2, h) cells across (docs/mesh.md).
 template <class E>
 BodyMesh<E> hemisphere(double radius, const ShapeOptions& o = {})
 {
@@ -578,7 +579,10 @@ BodyMesh<E> hemisphere(double radius, const ShapeOptions& o = {})
   // the shell between the sphere and the cube
   const Point3 centre{o.placement.x, o.placement.y, 0.0};
   const Surface sphere = Surface::sphere(centre, radius);
-  const int n_shell = cells(c - radius, h);
+  // Cells across the shell from the mean of its face-centre gap c − radius and its edge gap
+  // c√2 − radius: the face-centre gap alone left one cell that is 3.6–6.0 h long radially at the
+  // cube's corners (gap c√3 − radius), where the nodal error then stalled (docs/mesh.md).
+  const int n_shell = cells(0.5 * ((c - radius) + (std::sqrt(2.0) * c - radius)), h);
   auto shell_block = [&](const std::array<Point3, 4>& cube) {
     // cube[(iv, iw)] in the order (−,−), (+,−), (+,+), (−,+); u runs from the sphere to the cube
     Block b;
