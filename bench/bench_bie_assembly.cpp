@@ -12,8 +12,8 @@
 //                                   (the Green's function wrapped so that no batch path exists)
 //  frequency_operators_fd_legacy    the element-by-element loop of commit 2fc930b (scalar G,
 //                                   scatter into the column-major matrices), kept here as "before"
-//  frequency_operators_deep         frequency_operators(InfiniteDepthGreen) (scalar G: it has no
-//                                   batch evaluator)
+//  frequency_operators_deep         frequency_operators(InfiniteDepthGreen): its tabulated
+//                                   evaluate_many (green/infinite_depth.hpp)
 //  green_only_fd_scalar / _batch / green_only_deep_scalar
 //                                   only G at the same (collocation point, Gauss point) pairs:
 //                                   the share of the assembly spent in the Green's function

@@ -20,7 +20,8 @@
 /// Cost (docs/performance.md, "Boundary integral assembly"): per frequency, G at every
 /// (collocation point, Gauss point) pair is nearly all of it; frequency_operators evaluates G for
 /// all Gauss points of a collocation point at once, with the SIMD batch evaluator when the Green's
-/// function has one (BatchGreenFunction: FiniteDepthGreen), 2.6× faster than point by point.
+/// function has one (BatchGreenFunction: FiniteDepthGreen, InfiniteDepthGreen), 2.6× (finite
+/// depth) and ≈ 2× (deep water, tabulated) faster than point by point.
 ///
 /// For a single use at one frequency (the DtN checks of verification.hpp),
 /// apply_dirichlet_to_neumann computes V⁻¹ U Φ for given potentials with the same integrals but
