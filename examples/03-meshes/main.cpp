@@ -6,9 +6,10 @@
 //        ./03-meshes --interpolate   Hex20 faces with every node on the sphere (the old fit)
 //
 // What:  for each canonical shape (DESIGN §2: a body inside its own rectangular box), the mesh
-//        size, the worst scaled Jacobian at the element nodes, the submerged volume and the
-//        waterplane area from the wetted body faces (divergence theorem) beside their exact
-//        values, and the largest front of the frontal solver's element ordering.
+//        size (nodes, elements, S_J nodes), the worst scaled Jacobian at the element nodes,
+//        the submerged volume and the waterplane area from the wetted body faces (divergence
+//        theorem) beside their exact values, and the largest front of the frontal solver's
+//        element ordering.
 // New idea: the geometry is part of the discretisation. Quadratic faces put the body's nodes on
 //        the exact surface, and the volume error falls like h⁴ (docs/validation.md); on the
 //        sphere, Hex20's Quad8 faces keep the surface's mean only if their mid-edge nodes move
@@ -30,6 +31,7 @@
 #include <cstring>
 #include <functional>
 #include <iostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -91,9 +93,20 @@ std::vector<BodyMesh<E>> shape(const std::string& name, int level, SurfaceFit fi
 
 struct Row {
   std::string shape;
-  int level = 0, nodes = 0, elements = 0, max_front = 0, cells_per_quarter_arc = 0;
-  double sj = 0, volume = 0, volume_exact = 0, area = 0, area_exact = 0;
+  int level = 0, nodes = 0, elements = 0, sj_nodes = 0, max_front = 0, cells_per_quarter_arc = 0;
+  double min_scaled_jacobian = 0, volume = 0, volume_exact = 0, area = 0, area_exact = 0;
 };
+
+/// The nodes of S_J (the boxes' submerged faces): the unknowns of the dense boundary-integral block.
+template <class E>
+int count_sj_nodes(const Mesh<E>& m)
+{
+  std::set<int> nodes;
+  for (const auto& f : m.boundary_faces)
+    if (f.tag.kind == cfebi::mesh::BoundaryKind::box_face)
+      for (int id : m.face_nodes(f)) nodes.insert(id);
+  return static_cast<int>(nodes.size());
+}
 
 /// The largest front of the solver's element ordering, one variable per node.
 template <class E>
@@ -117,7 +130,8 @@ Row row(const std::string& name, int level, const Options& opt)
   r.level = level;
   r.nodes = m.n_nodes();
   r.elements = m.n_elements();
-  r.sj = min_scaled_jacobian(m);
+  r.sj_nodes = count_sj_nodes(m);
+  r.min_scaled_jacobian = min_scaled_jacobian(m);
   r.cells_per_quarter_arc = parts[0].cells_per_quarter_arc;
   for (const auto& p : parts) {
     r.volume_exact += p.exact_volume;
@@ -149,25 +163,28 @@ int run(const Options& opt)
     for (int level = 1; level <= opt.levels; ++level) rows.push_back(row<E>(n, level, opt));
 
   if (opt.csv) {
-    std::printf("shape,level,nodes,elements,sj_nodes,volume,volume_exact,waterplane_area,waterplane_area_exact,max_front_width\n");
+    std::printf("shape,level,nodes,elements,sj_nodes,volume,volume_exact,waterplane_area,waterplane_area_exact,"
+                "max_front_width,min_scaled_jacobian\n");
     for (const auto& r : rows)
-      std::printf("%s,%d,%d,%d,%.6f,%.17g,%.17g,%.17g,%.17g,%d\n", r.shape.c_str(), r.level, r.nodes, r.elements, r.sj,
-                  r.volume, r.volume_exact, r.area, r.area_exact, r.max_front);
+      std::printf("%s,%d,%d,%d,%d,%.17g,%.17g,%.17g,%.17g,%d,%.6f\n", r.shape.c_str(), r.level, r.nodes, r.elements,
+                  r.sj_nodes, r.volume, r.volume_exact, r.area, r.area_exact, r.max_front, r.min_scaled_jacobian);
   } else {
     std::printf("%s elements%s; volume and waterplane area from the wetted faces (divergence theorem)\n\n",
                 E::n_nodes == 20 ? "Hex20" : "Hex27",
                 E::n_nodes != 20                           ? ""
                 : opt.fit == SurfaceFit::mean_preserving ? " (mean-preserving fit on the sphere)"
                                                            : " (interpolating fit on the sphere)");
-    std::printf("%-24s %5s %6s %8s %8s %8s %12s %10s %10s %6s\n", "shape", "level", "arc/4", "nodes", "elements",
-                "sj_nodes", "volume", "rel.err V", "rel.err A", "front");
+    std::printf("%-24s %5s %6s %8s %8s %8s %6s %12s %10s %10s %6s\n", "shape", "level", "arc/4", "nodes", "elements",
+                "sj_nodes", "min sJ", "volume", "rel.err V", "rel.err A", "front");
     for (const auto& r : rows)
-      std::printf("%-24s %5d %6d %8d %8d %8.4f %12.8f %10.2e %10.2e %6d\n", r.shape.c_str(), r.level,
-                  r.cells_per_quarter_arc, r.nodes, r.elements, r.sj, r.volume,
+      std::printf("%-24s %5d %6d %8d %8d %8d %6.4f %12.8f %10.2e %10.2e %6d\n", r.shape.c_str(), r.level,
+                  r.cells_per_quarter_arc, r.nodes, r.elements, r.sj_nodes, r.min_scaled_jacobian, r.volume,
                   std::abs(r.volume - r.volume_exact) / r.volume_exact,
                   std::abs(r.area - r.area_exact) / r.area_exact, r.max_front);
-    std::printf("\narc/4: quadratic elements per quarter arc of the body; front: largest front of the frontal\n"
-                "solver's element ordering (one unknown per node).\n");
+    std::printf("\narc/4: quadratic elements per quarter arc of the body; sj_nodes: nodes on the boxes'\n"
+                "submerged faces S_J (the dense boundary-integral block); min sJ: smallest scaled Jacobian\n"
+                "det J/(|J1||J2||J3|) at any element node; front: largest front of the frontal solver's\n"
+                "element ordering (one unknown per node).\n");
   }
 
   // 4. The check (ctest): at level 3 the cylinder's volume is within 1e-6 of π a² T.

@@ -110,8 +110,8 @@ const std::vector<mesh::Point3> near_points{{1.3, 0.2, -0.3}, {0.3, -1.35, -0.5}
 const std::vector<mesh::Point3> far_points{{3.5, 1.0, -0.5}, {-2.5, 3.0, -1.2}, {5.0, 0.0, 0.0}};
 
 // The convergence study: the truncated cylinder (radius 0.5, draft 0.4) in the box 2 × 2 × 0.8 of
-// test_manufactured.cpp (the hemisphere's mesh does not converge near its box's bottom corners:
-// its nodal error there is 1.6e-2 at level 1 and 1.8e-2 at level 2, see docs/field-output.md).
+// test_manufactured.cpp (the hemisphere's mesh in this box stalled until its cube-sphere shell
+// got more than one cell at the cube corners; docs/mesh.md, "The hemisphere's shell").
 const mesh::Point3 cylinder_source{0.1, 0.05, -0.2};
 // V1: four points below z = −0.2, and one near the free surface at the box corner, whose error
 // (2.5e-5 at level 1, 4.6e-5 at level 2) sits at a floor below the others' level-1 errors and is

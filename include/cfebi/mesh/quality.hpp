@@ -16,7 +16,7 @@
 /// Box extents are read from the tagged faces (box_extents); a side replaced by a symmetry plane
 /// is mirrored (x_min = −x_max when the mesh has symmetry_x faces).
 ///
-/// min_scaled_jacobian gives the quality number of the examples' sj_nodes column: the minimum
+/// min_scaled_jacobian gives the quality number of 03-meshes' min_scaled_jacobian column: the minimum
 /// over all elements and all element nodes of det J / (|∂x/∂ξ| |∂x/∂η| |∂x/∂ζ|) (1 for a
 /// rectangular brick, ≤ 0 for an inverted element).
 
