@@ -18,6 +18,26 @@ using cfebi::element::Hex27;
 using cfebi::element::Hex8;
 
 namespace {
+
+/// The cube-sphere block over the face z = −1 of the cube [−1, 1]³, between the sphere of radius
+/// 1/2 (centre 0) and the cube, its four sphere edges great-circle arcs; oriented.
+Block cube_sphere_block()
+{
+  Block b;
+  const Surface sphere = Surface::sphere({0, 0, 0}, 0.5);
+  for (int v = 0; v < 8; ++v) {
+    const auto bits = Block::bits(v);
+    const Point3 cube{bits[1] ? 1.0 : -1.0, bits[2] ? 1.0 : -1.0, -1.0};
+    b.vertices[static_cast<std::size_t>(v)] = bits[0] ? cube : sphere.project(cube);
+  }
+  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 1, 0), {0, 0, 0});
+  b.set_arc(detail::corner(0, 0, 1), detail::corner(0, 1, 1), {0, 0, 0});
+  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 0, 1), {0, 0, 0});
+  b.set_arc(detail::corner(0, 1, 0), detail::corner(0, 1, 1), {0, 0, 0});
+  b.faces[0] = sphere;
+  return b.oriented();
+}
+
 // round-off of a handful of operations on O(1) coordinates
 constexpr double eps = 1e-14;
 
@@ -112,20 +132,7 @@ TEST_CASE("the transfinite map reproduces curved edges and a cylindrical face", 
 
 TEST_CASE("a face projected onto a sphere lies on the sphere", "[mesh][property]")
 {
-  // the cube-sphere block over the face z = −1 of the cube [−1, 1]³, between radius 1/2 and the cube
-  Block b;
-  const Surface sphere = Surface::sphere({0, 0, 0}, 0.5);
-  for (int v = 0; v < 8; ++v) {
-    const auto bits = Block::bits(v);
-    const Point3 cube{bits[1] ? 1.0 : -1.0, bits[2] ? 1.0 : -1.0, -1.0};
-    b.vertices[static_cast<std::size_t>(v)] = bits[0] ? cube : sphere.project(cube);
-  }
-  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 1, 0), {0, 0, 0});
-  b.set_arc(detail::corner(0, 0, 1), detail::corner(0, 1, 1), {0, 0, 0});
-  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 0, 1), {0, 0, 0});
-  b.set_arc(detail::corner(0, 1, 0), detail::corner(0, 1, 1), {0, 0, 0});
-  b.faces[0] = sphere;
-  b = b.oriented();
+  Block b = cube_sphere_block();
   CHECK(b.jacobian_sign_estimate() > 0);
   // after orientation the sphere face is face 0 or 1
   const int side = b.faces[0].kind == Surface::Kind::sphere ? -1 : 1;
@@ -139,20 +146,8 @@ TEST_CASE("a face projected onto a sphere lies on the sphere", "[mesh][property]
 
 TEST_CASE("the mean-preserving fit keeps the Quad8 faces' mean radius on the sphere", "[mesh][property]")
 {
-  // the cube-sphere block of the previous test, radius 1/2, 3 × 3 faces on the sphere
-  Block b;
-  const Surface sphere = Surface::sphere({0, 0, 0}, 0.5);
-  for (int v = 0; v < 8; ++v) {
-    const auto bits = Block::bits(v);
-    const Point3 cube{bits[1] ? 1.0 : -1.0, bits[2] ? 1.0 : -1.0, -1.0};
-    b.vertices[static_cast<std::size_t>(v)] = bits[0] ? cube : sphere.project(cube);
-  }
-  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 1, 0), {0, 0, 0});
-  b.set_arc(detail::corner(0, 0, 1), detail::corner(0, 1, 1), {0, 0, 0});
-  b.set_arc(detail::corner(0, 0, 0), detail::corner(0, 0, 1), {0, 0, 0});
-  b.set_arc(detail::corner(0, 1, 0), detail::corner(0, 1, 1), {0, 0, 0});
-  b.faces[0] = sphere;
-  b = b.oriented();
+  // the cube-sphere block, 3 × 3 faces on the sphere
+  Block b = cube_sphere_block();
   b.n_cells = {2, 3, 3};
   const int f = b.faces[0].kind == Surface::Kind::sphere ? 0 : 1;
   auto on_sphere = [](const std::vector<Point3>& x) {
