@@ -474,11 +474,34 @@ inline Eigen::MatrixXcd dirichlet_to_neumann(const FrequencyOperators& f)
   return lu.solve(f.U);
 }
 
+/// K2 = −W D (n_potential × n_potential) from the Dirichlet-to-Neumann map D = V⁻¹ U.
+template <class F>
+Eigen::MatrixXcd coupling_block(const StaticOperators<F>& op, const Eigen::MatrixXcd& dtn)
+{
+  return -(op.W.template cast<std::complex<double>>() * dtn);
+}
+
 /// K2 = −W V⁻¹ U (n_potential × n_potential), the block added to the condensed FE system.
 template <class F>
 Eigen::MatrixXcd coupling_block(const StaticOperators<F>& op, const FrequencyOperators& f)
 {
-  return -(op.W.template cast<std::complex<double>>() * dirichlet_to_neumann(f));
+  return coupling_block(op, dirichlet_to_neumann(f));
+}
+
+/// The rows of FE mesh-node values (n_mesh_nodes × m) at the surface's potential nodes
+/// (n_potential × m), through BoundarySurface::mesh_node.
+template <class F>
+Eigen::MatrixXcd surface_values(const BoundarySurface<F>& s, const Eigen::MatrixXcd& node_values)
+{
+  Eigen::MatrixXcd out(s.n_potential(), node_values.cols());
+  for (int j = 0; j < s.n_potential(); ++j) {
+    const int node = s.mesh_node[static_cast<std::size_t>(j)];
+    CFEBI_REQUIRE(node >= 0 && node < node_values.rows(),
+                  "surface node " << j << " has mesh node " << node << ", the values have " << node_values.rows()
+                                  << " rows");
+    out.row(j) = node_values.row(node);
+  }
+  return out;
 }
 
 /// q = V⁻¹ U Φ for the columns of Φ (n_potential × m) at one frequency, when the operators are

@@ -179,8 +179,7 @@ class CoupledSystem {
   {
     check_arguments(nu, loads);
     const Eigen::MatrixXcd dtn = bie::dirichlet_to_neumann(bie::frequency_operators(surface_, static_, g, nu));
-    const Eigen::MatrixXcd k2 = -(static_.W.template cast<Complex>() * dtn);
-    Eigen::MatrixXcd phi = solve_with_coupling(k2, nu, loads, strategy_);
+    Eigen::MatrixXcd phi = solve_with_coupling(bie::coupling_block(static_, dtn), nu, loads, strategy_);
     flux = dtn * surface_potentials(phi);
     return phi;
   }
@@ -191,9 +190,7 @@ class CoupledSystem {
   template <class Green>
   Eigen::MatrixXcd jump_flux(const Green& g, double nu, const Eigen::MatrixXcd& phi) const
   {
-    CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
-    CFEBI_REQUIRE(phi.rows() == mesh_.n_nodes(),
-                  "the potentials have " << phi.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
+    check_arguments(nu, phi, "the potentials");
     const bie::FrequencyOperators f = bie::frequency_operators(surface_, static_, g, nu);
     const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(f.V);
     return lu.solve(f.U * surface_potentials(phi));
@@ -204,9 +201,7 @@ class CoupledSystem {
   {
     CFEBI_REQUIRE(phi.rows() == mesh_.n_nodes(),
                   "the potentials have " << phi.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
-    Eigen::MatrixXcd out(surface_.n_potential(), phi.cols());
-    for (int j = 0; j < surface_.n_potential(); ++j) out.row(j) = phi.row(surface_.mesh_node[static_cast<std::size_t>(j)]);
-    return out;
+    return bie::surface_values(surface_, phi);
   }
 
   /// The same with K2 already computed (coupling_block(g, nu)) and the strategy chosen here.
@@ -240,11 +235,11 @@ class CoupledSystem {
     CondensationInfo info;
   };
 
-  void check_arguments(double nu, const Eigen::MatrixXcd& loads) const
+  void check_arguments(double nu, const Eigen::MatrixXcd& values, const char* what = "loads") const
   {
     CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
-    CFEBI_REQUIRE(loads.rows() == mesh_.n_nodes(),
-                  "loads have " << loads.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
+    CFEBI_REQUIRE(values.rows() == mesh_.n_nodes(),
+                  what << " have " << values.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
   }
 
   const FrontalStage& frontal_stage() const

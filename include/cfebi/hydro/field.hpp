@@ -229,8 +229,7 @@ class FluidField {
     out.potential = Eigen::MatrixXcd::Zero(n, m);
     if (with_velocity)
       for (auto& v : out.velocity) v = Eigen::MatrixXcd::Zero(n, m);
-    Eigen::MatrixXcd phi_surface(surface_.n_potential(), m);
-    for (int j = 0; j < surface_.n_potential(); ++j) phi_surface.row(j) = phi.row(surface_.mesh_node[static_cast<std::size_t>(j)]);
+    const Eigen::MatrixXcd phi_surface = bie::surface_values(surface_, phi);
 
     for (int p = 0; p < n; ++p) {
       mesh::Point3& x = out.points[static_cast<std::size_t>(p)];
