@@ -358,7 +358,7 @@ int main(int argc, char** argv)
     const auto t0 = std::chrono::steady_clock::now();
     const green::FiniteDepthGreen g(nu, depth);
     if (!system) system = std::make_unique<hydro::CoupledSystem<element::Hex20>>(m, bie::singular_model(g));
-    const auto r = hydro::solve_frequency(*system, g, nu, {beta}, reference_points, water);
+    const auto r = hydro::solve_frequency(*system, g, hydro::Frequency::from_nu(nu, water), {beta}, hydro::ModeSet(reference_points));
     const double seconds = seconds_since(t0);
 
     const Forces exact = exact_forces(ka, depth, centres, beta);

@@ -46,6 +46,28 @@ struct BodySpec {
   std::optional<double> mass;
   std::optional<std::array<double, 3>> cog;
   std::optional<std::array<double, 9>> inertia;  ///< row-major 3 × 3 about the centre of gravity
+  std::optional<bool> fixed;  ///< "fixed": default false, true for bodies standing on the seabed
+  struct GeneralisedMode {
+    std::string name, kind;  ///< kind "vertical_bending"
+    int order = 0;
+  };
+  std::vector<GeneralisedMode> generalised_modes;
+  /// "external_stiffness", "external_damping": (6 + n_generalised)², row-major; empty if not given
+  std::vector<double> external_stiffness, external_damping;
+  int n_modes() const { return 6 + static_cast<int>(generalised_modes.size()); }
+};
+
+/// "combined_modes": [{"name": ..., "of": {"body0:sway": 1, "body1:sway": -1}}]
+struct CombinedSpec {
+  std::string where, name;
+  std::vector<std::pair<std::string, double>> of;
+};
+
+/// "couplings": [{"bodies": [a, b], "stiffness": [[...]], "damping": [[...]]}], (n_a + n_b)²
+struct CouplingSpec {
+  std::string where;
+  int body_a = 0, body_b = 1;
+  std::vector<double> stiffness, damping;
 };
 
 enum class FrequencyKind { omega, period, wavenumber };
@@ -60,6 +82,8 @@ struct Case {
   bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
   /// "output": {"field_points": [[x, y, z], ...]}: also write field.csv, the wave field there
   std::vector<std::array<double, 3>> field_points;
+  std::vector<CombinedSpec> combined_modes;
+  std::vector<CouplingSpec> couplings;
 };
 
 namespace detail {
@@ -154,6 +178,32 @@ class Reader {
     if (v.empty()) fail(key(name), "is empty");
     std::vector<double> out;
     for (std::size_t i = 0; i < v.size(); ++i) out.push_back(as_number(v[i], key(name) + "[" + std::to_string(i) + "]"));
+    return out;
+  }
+
+  /// A square n × n matrix of numbers (an array of n rows), row-major.
+  std::vector<double> square_matrix(const std::string& name, int n, bool symmetric)
+  {
+    const auto& v = raw(name);
+    const std::string k = key(name);
+    const std::string size = std::to_string(n) + " x " + std::to_string(n);
+    if (!v.is_array() || v.size() != static_cast<std::size_t>(n))
+      fail(k, "expected a " + size + " array of numbers (" + (v.is_array() ? std::to_string(v.size()) + " rows" : type_name(v)) + ")");
+    std::vector<double> out;
+    for (std::size_t a = 0; a < v.size(); ++a) {
+      if (!v[a].is_array() || v[a].size() != static_cast<std::size_t>(n))
+        fail(k + "[" + std::to_string(a) + "]", "expected a row of " + std::to_string(n) + " numbers (the matrix is " + size + ")");
+      for (std::size_t b = 0; b < v[a].size(); ++b)
+        out.push_back(as_number(v[a][b], k + "[" + std::to_string(a) + "][" + std::to_string(b) + "]"));
+    }
+    if (symmetric)
+      for (int a = 0; a < n; ++a)
+        for (int b = 0; b < a; ++b) {
+          const double x = out[static_cast<std::size_t>(n * a + b)], y = out[static_cast<std::size_t>(n * b + a)];
+          if (std::abs(x - y) > 1e-12 * (std::abs(x) + std::abs(y)))
+            fail(k, "must be symmetric (entry [" + std::to_string(a) + "][" + std::to_string(b) + "] is " + num(x) +
+                        ", [" + std::to_string(b) + "][" + std::to_string(a) + "] is " + num(y) + ")");
+        }
     return out;
   }
 
@@ -372,11 +422,90 @@ inline Case parse_case(const std::string& text)
         if (!(m[4 * a] > 0)) Reader::fail(r.key("inertia"), "diagonal entries must be positive");
       b.inertia = m;
     }
-    r.finish(from_file ? "a mesh body has mesh, ref_point, mass, cog, inertia"
-                       : "a " + b.shape + " body has shape, its parameters, center, yaw_deg, box, ref_point, mass, cog, inertia");
+    if (r.has("fixed")) {
+      const auto& v = r.raw("fixed");
+      if (!v.is_boolean()) Reader::fail(r.key("fixed"), "expected true or false, got " + detail::type_name(v));
+      b.fixed = v.get<bool>();
+      if (!*b.fixed && b.shape == "bottom_cylinder")
+        Reader::fail(r.key("fixed"), "a bottom_cylinder stands on the seabed and cannot float");
+    }
+    if (r.has("generalised_modes")) {
+      const auto& v = r.raw("generalised_modes");
+      if (!v.is_array()) Reader::fail(r.key("generalised_modes"), "expected an array of objects, got " + detail::type_name(v));
+      for (std::size_t k = 0; k < v.size(); ++k) {
+        Reader g(v[k], r.key("generalised_modes") + "[" + std::to_string(k) + "]");
+        BodySpec::GeneralisedMode m;
+        m.name = g.string("name");
+        if (m.name.empty() || m.name.find(':') != std::string::npos)
+          Reader::fail(g.key("name"), "must be a non-empty name without ':' (got " + quote(m.name) + ")");
+        for (const char* rigid : {"surge", "sway", "heave", "roll", "pitch", "yaw"})
+          if (m.name == rigid) Reader::fail(g.key("name"), quote(m.name) + " is a rigid mode's name");
+        for (const auto& other : b.generalised_modes)
+          if (other.name == m.name) Reader::fail(g.key("name"), quote(m.name) + " is given twice");
+        m.kind = g.string("kind");
+        if (m.kind != "vertical_bending") Reader::fail(g.key("kind"), "unknown kind " + quote(m.kind) + " (vertical_bending)");
+        const auto& o = g.raw("order");
+        if (!o.is_number_integer() || o.get<int>() < 0 || o.get<int>() > 40)
+          Reader::fail(g.key("order"), "expected an integer 0 to 40, got " + o.dump());
+        m.order = o.get<int>();
+        g.finish("a generalised mode has name, kind, order");
+        b.generalised_modes.push_back(m);
+      }
+    }
+    if (r.has("external_stiffness")) b.external_stiffness = r.square_matrix("external_stiffness", b.n_modes(), false);
+    if (r.has("external_damping")) b.external_damping = r.square_matrix("external_damping", b.n_modes(), true);
+    r.finish(from_file ? "a mesh body has mesh, ref_point, mass, cog, inertia, fixed, generalised_modes, external_stiffness, external_damping"
+                       : "a " + b.shape + " body has shape, its parameters, center, yaw_deg, box, ref_point, mass, cog, inertia, "
+                         "fixed, generalised_modes, external_stiffness, external_damping");
     c.bodies.push_back(b);
   }
-  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output");
+  if (top.has("combined_modes")) {
+    const auto& v = top.raw("combined_modes");
+    if (!v.is_array()) Reader::fail("combined_modes", "expected an array of objects, got " + detail::type_name(v));
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      CombinedSpec m;
+      m.where = "combined_modes[" + std::to_string(k) + "]";
+      Reader g(v[k], m.where);
+      m.name = g.string("name");
+      if (m.name.empty() || m.name.find(':') != std::string::npos)
+        Reader::fail(g.key("name"), "must be a non-empty name without ':' (got " + quote(m.name) + ")");
+      for (const auto& other : c.combined_modes)
+        if (other.name == m.name) Reader::fail(g.key("name"), quote(m.name) + " is given twice");
+      Reader of(g.raw("of"), g.key("of"));
+      for (const auto& [label, value] : g.raw("of").items()) {
+        const double x = of.number(label);
+        if (x == 0) Reader::fail(of.key(label), "a coefficient of 0 adds nothing");
+        m.of.emplace_back(label, x);
+      }
+      if (m.of.empty()) Reader::fail(g.key("of"), "combines no modes");
+      g.finish("a combined mode has name, of");
+      c.combined_modes.push_back(m);
+    }
+  }
+  if (top.has("couplings")) {
+    const auto& v = top.raw("couplings");
+    if (!v.is_array()) Reader::fail("couplings", "expected an array of objects, got " + detail::type_name(v));
+    for (std::size_t k = 0; k < v.size(); ++k) {
+      CouplingSpec s;
+      s.where = "couplings[" + std::to_string(k) + "]";
+      Reader g(v[k], s.where);
+      const auto& ab = g.raw("bodies");
+      const int nb = static_cast<int>(c.bodies.size());
+      if (!ab.is_array() || ab.size() != 2 || !ab[0].is_number_integer() || !ab[1].is_number_integer())
+        Reader::fail(g.key("bodies"), "expected two body indices [a, b], got " + ab.dump());
+      s.body_a = ab[0].get<int>();
+      s.body_b = ab[1].get<int>();
+      if (s.body_a < 0 || s.body_a >= nb || s.body_b < 0 || s.body_b >= nb || s.body_a == s.body_b)
+        Reader::fail(g.key("bodies"), "must be two different bodies 0 to " + std::to_string(nb - 1) + " (got " + ab.dump() + ")");
+      const int n = c.bodies[static_cast<std::size_t>(s.body_a)].n_modes() + c.bodies[static_cast<std::size_t>(s.body_b)].n_modes();
+      if (g.has("stiffness")) s.stiffness = g.square_matrix("stiffness", n, false);
+      if (g.has("damping")) s.damping = g.square_matrix("damping", n, true);
+      if (s.stiffness.empty() && s.damping.empty()) Reader::fail(s.where, "give \"stiffness\", \"damping\" or both");
+      g.finish("a coupling has bodies, stiffness, damping");
+      c.couplings.push_back(s);
+    }
+  }
+  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output, combined_modes, couplings");
 
   // -- checks that need several keys: the body in the water, the box around the body ----------
   for (const BodySpec& b : c.bodies) {

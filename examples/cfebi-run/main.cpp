@@ -17,30 +17,24 @@
 //        added mass, damping and exciting forces (SI units) to DIR/results.json, plus CSV tables.
 //        Progress goes to stderr.
 //
-// Sections: 1. command line; 2. frequencies; 3. boxes; 4. meshes; 5. the sweep; 5b. motions;
-//        6. output.
+// Sections: 1. command line; 2. frequencies; 3. boxes; 4. meshes; 5. the study (hydro/study.hpp:
+//        bodies, modes, motions, the sweep); 6. output.
 //        Bad input (case_file.hpp and the checks here) → a message naming the key, exit code 2,
 //        nothing written. results.json is written last, only when every frequency succeeded.
 
 #include "case_file.hpp"
 #include "write_msh.hpp"
 
-#include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
-#include <cfebi/fem/assembly.hpp>
-#include <cfebi/green/finite_depth.hpp>
-#include <cfebi/green/infinite_depth.hpp>
-#include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
+#include <cfebi/hydro/study.hpp>
 #include <cfebi/io/gmsh.hpp>
 #include <cfebi/mesh/quality.hpp>
 #include <cfebi/mesh/shapes.hpp>
-#include <cfebi/special/dispersion.hpp>
 
-#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 
 #include <chrono>
@@ -138,27 +132,16 @@ Options parse_command_line(int argc, char** argv)
 }
 
 // ---------------------------------------------------------------------------------------------
-// 2. Frequencies: ν = ω²/g and k, the real root of ν = k tanh kd (k = ν in deep water).
-struct Frequency {
-  double omega, nu, wavenumber;
-};
-
-std::vector<Frequency> frequencies(const Case& c)
+// 2. Frequencies: each made once (hydro::Frequency: ω, ν = ω²/g, k with ν = k tanh kd).
+std::vector<hydro::Frequency> frequencies(const Case& c)
 {
-  std::vector<Frequency> out;
-  for (double v : c.frequency_values) {
-    Frequency f{};
-    switch (c.frequency_kind) {
-      case cfebi_run::FrequencyKind::omega: f.omega = v; break;
-      case cfebi_run::FrequencyKind::period: f.omega = 2 * pi / v; break;
-      case cfebi_run::FrequencyKind::wavenumber:
-        f.omega = std::sqrt(c.g * (std::isfinite(c.depth) ? v * std::tanh(v * c.depth) : v));
-        break;
+  const hydro::WaveConditions water{c.rho, c.g, c.depth};
+  std::vector<hydro::Frequency> out;
+  for (double v : c.frequency_values) switch (c.frequency_kind) {
+      case cfebi_run::FrequencyKind::omega: out.push_back(hydro::Frequency::from_omega(v, water)); break;
+      case cfebi_run::FrequencyKind::period: out.push_back(hydro::Frequency::from_period(v, water)); break;
+      case cfebi_run::FrequencyKind::wavenumber: out.push_back(hydro::Frequency::from_wavenumber(v, water)); break;
     }
-    f.nu = f.omega * f.omega / c.g;
-    f.wavenumber = c.frequency_kind == cfebi_run::FrequencyKind::wavenumber ? v : special::wavenumber(f.nu, c.depth);
-    out.push_back(f);
-  }
   return out;
 }
 
@@ -385,150 +368,97 @@ BodyPlan mesh_body(const BodySpec& b, const BodyBox& box, const Case& c, double 
 }
 
 // ---------------------------------------------------------------------------------------------
-// 5. The sweep: one coupled solve per frequency (hydro::solve_frequency), with 6 right-hand
-//    sides per body (radiation, rotations about each body's reference point) and one per
-//    heading (diffraction); A, B, X (direct) and X (Haskind) in SI units.
-//    With pressures (--pressures or "output": {"pressures": true}) also the hydrodynamic
-//    pressure p = iωρφ at the body rule's points (hydro::body_pressures): per unit displacement
-//    for the radiation modes, incident + scattered per unit wave amplitude for the headings.
-struct FrequencyOut {
-  Eigen::MatrixXd added_mass, damping;
-  Eigen::MatrixXcd excitation, excitation_haskind;  // n_headings × n_modes
-  std::optional<hydro::BodyPressures> pressures;
-  std::optional<hydro::FieldValues> field;  // at the case's field points
-  double seconds = 0;
-};
-
-template <class Green>
-FrequencyOut solve_one(const hydro::CoupledSystem<E>& system, const Green& g, const Frequency& f,
-                       const std::vector<mesh::Point3>& refs, const Case& c, bool pressures)
+// 5. The study (hydro/study.hpp): the case's bodies — meshes, reference points, mass properties,
+//    fixed or free, generalised modes, external stiffness and damping — with the couplings and
+//    combined modes, solved over the frequencies and headings in one sweep: A, B, X (direct and
+//    Haskind) of every mode, the motions of the free bodies, and on request the body pressures
+//    ("output": {"pressures": true} or --pressures) and the wave field at "output.field_points".
+Eigen::MatrixXd square(const std::vector<double>& v, int n)
 {
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<double> headings;
-  for (double h : c.headings_deg) headings.push_back(h * pi / 180.0);
-  const hydro::WaveConditions water{c.rho, c.g, c.depth};
-  const hydro::FrequencyResult r = hydro::solve_frequency(system, g, f.nu, headings, refs, water);
-  FrequencyOut out{r.added_mass, r.damping, r.excitation, r.excitation_haskind, std::nullopt, std::nullopt, 0};
-  if (pressures) out.pressures = hydro::body_pressures(system.mesh(), r, water);
-  if (!c.field_points.empty()) {
-    const std::vector<mesh::Point3> points(c.field_points.begin(), c.field_points.end());
-    out.field = hydro::FluidField(system).evaluate(r, g, water, points);
-  }
-  out.seconds = seconds_since(t0);
-  return out;
-}
-
-// ---------------------------------------------------------------------------------------------
-// 5b. Motions of the freely floating bodies (a bottom_cylinder, or a mesh body standing on the
-//     seabed, is held fixed): with M the rigid-body mass matrix and C the hydrostatic restoring
-//     matrix (hydro/hydrostatics.hpp), both about each body's reference point,
-//
-//       [−ω² (M + A) − iω B + C] ξ = X     (F_rad = (ω² A + iω B) ξ, e^{−iωt})
-//
-//     over the modes of the floating bodies, ξ per unit wave amplitude. About the reference point
-//     r, with r_G = G − r: M = [m 1, −m [r_G]×; m [r_G]×, I_G + m (|r_G|² 1 − r_G r_Gᵀ)].
-//     Default I_G: the submerged volume as a homogeneous solid of mass m, from surface integrals
-//     over S_B closed by the waterplane (∫_V f dV = ∫_{S_B} F n_z dS, ∂F/∂z = f, F = 0 on z = 0).
-struct BodyMass {
-  bool floating = false;
-  hydro::Hydrostatics h;
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();  ///< about G
-  Eigen::Matrix<double, 6, 6> mass = Eigen::Matrix<double, 6, 6>::Zero(), restoring = Eigen::Matrix<double, 6, 6>::Zero();
-};
-
-Eigen::Matrix3d cross_matrix(const Eigen::Vector3d& a)
-{
-  Eigen::Matrix3d m;
-  m << 0, -a(2), a(1), a(2), 0, -a(0), -a(1), a(0), 0;
+  Eigen::MatrixXd m(n, n);
+  for (int r = 0; r < n; ++r)
+    for (int c = 0; c < n; ++c) m(r, c) = v[static_cast<std::size_t>(n * r + c)];
   return m;
 }
 
-/// Inertia about `g` of the submerged volume of body `id` as a homogeneous solid of mass `m`.
-Eigen::Matrix3d volume_inertia(const mesh::Mesh<E>& mesh, int id, double m, const mesh::Point3& g)
+/// The length along the body's own x axis of a generalised mode's beam (docs/case-file.md).
+double beam_length(const BodySpec& b, const BodyPlan& p)
 {
-  auto integral = [&](auto f) {
-    return fem::assemble_face_load(
-               mesh, [id](const mesh::BoundaryFace& face) { return face.tag.kind == mesh::BoundaryKind::body && face.tag.body == id; },
-               [&](const auto& x, const auto& n, const mesh::BoundaryFace&) { return f(x[0], x[1], x[2]) * -n[2]; })
-        .sum();  // the shape functions sum to 1
-  };
-  const double v = integral([](double, double, double z) { return z; });
-  const double vx = integral([](double x, double, double z) { return x * z; });
-  const double vy = integral([](double, double y, double z) { return y * z; });
-  const double vz = integral([](double, double, double z) { return z * z / 2; });
-  const double sxx = integral([](double x, double, double z) { return x * x * z; });
-  const double syy = integral([](double, double y, double z) { return y * y * z; });
-  const double szz = integral([](double, double, double z) { return z * z * z / 3; });
-  const double sxy = integral([](double x, double y, double z) { return x * y * z; });
-  const double sxz = integral([](double x, double, double z) { return x * z * z / 2; });
-  const double syz = integral([](double, double y, double z) { return y * z * z / 2; });
-  const double xg = g[0], yg = g[1], zg = g[2];
-  // second moments about G
-  const double xx = sxx - 2 * xg * vx + xg * xg * v, yy = syy - 2 * yg * vy + yg * yg * v, zz = szz - 2 * zg * vz + zg * zg * v;
-  const double xy = sxy - xg * vy - yg * vx + xg * yg * v, xz = sxz - xg * vz - zg * vx + xg * zg * v;
-  const double yz = syz - yg * vz - zg * vy + yg * zg * v;
-  Eigen::Matrix3d i;
-  i << yy + zz, -xy, -xz, -xy, xx + zz, -yz, -xz, -yz, xx + yy;
-  return (m / v) * i;
+  if (b.shape == "barge" || b.shape == "horizontal_cylinder") return b.length;
+  if (b.shape != "mesh") return 2 * b.radius;
+  double lo = 1e300, hi = -1e300;
+  for (const auto& f : p.mesh.mesh.boundary_faces)
+    if (f.tag.kind == mesh::BoundaryKind::body)
+      for (int n : p.mesh.mesh.face_nodes(f)) {
+        lo = std::min(lo, p.mesh.mesh.nodes[static_cast<std::size_t>(n)][0]);
+        hi = std::max(hi, p.mesh.mesh.nodes[static_cast<std::size_t>(n)][0]);
+      }
+  return hi - lo;
 }
 
-BodyMass body_mass(const BodySpec& b, const BodyPlan& p, const Case& c, int id)
+hydro::Study<E> make_study(const Case& c, const std::vector<BodyPlan>& plans, const std::vector<hydro::Frequency>& freq,
+                           bool pressures)
 {
-  BodyMass out;
-  if (b.shape == "bottom_cylinder") return out;
-  hydro::MassProperties mp;
-  mp.mass = b.mass;
-  if (b.cog) mp.centre_of_gravity = mesh::Point3{(*b.cog)[0], (*b.cog)[1], (*b.cog)[2]};
-  mp.reference_point = p.reference_point;
-  try {
-    out.h = hydro::hydrostatics(p.mesh.mesh, c.rho, c.g, {{id, mp}}).at(0);
-  } catch (const std::exception& e) {
-    if (b.shape == "mesh" && std::string(e.what()).find("stands on the seabed") != std::string::npos) return out;  // fixed
-    throw CaseError(b.where + ": hydrostatics: " + e.what());
-  }
-  out.floating = true;
-  const double m = out.h.mass;
-  if (b.inertia) {
-    for (int r = 0; r < 3; ++r)
-      for (int s = 0; s < 3; ++s) out.inertia(r, s) = (*b.inertia)[static_cast<std::size_t>(3 * r + s)];
-  } else {
-    out.inertia = volume_inertia(p.mesh.mesh, id, m, out.h.centre_of_gravity);
-  }
-  const Eigen::Vector3d rg(out.h.centre_of_gravity[0] - out.h.reference_point[0], out.h.centre_of_gravity[1] - out.h.reference_point[1],
-                           out.h.centre_of_gravity[2] - out.h.reference_point[2]);
-  out.mass.topLeftCorner<3, 3>() = m * Eigen::Matrix3d::Identity();
-  out.mass.topRightCorner<3, 3>() = -m * cross_matrix(rg);
-  out.mass.bottomLeftCorner<3, 3>() = m * cross_matrix(rg);
-  out.mass.bottomRightCorner<3, 3>() = out.inertia + m * (rg.squaredNorm() * Eigen::Matrix3d::Identity() - rg * rg.transpose());
-  for (int r = 0; r < 6; ++r)
-    for (int s = 0; s < 6; ++s) out.restoring(r, s) = out.h.restoring[static_cast<std::size_t>(r)][static_cast<std::size_t>(s)];
-  return out;
-}
-
-/// ξ (n_headings × n_modes) per unit wave amplitude; 0 for the modes of fixed bodies.
-Eigen::MatrixXcd motions(const FrequencyOut& r, const std::vector<BodyMass>& bodies, double omega)
-{
-  std::vector<int> free;
-  for (std::size_t b = 0; b < bodies.size(); ++b)
-    if (bodies[b].floating)
-      for (int j = 0; j < 6; ++j) free.push_back(static_cast<int>(6 * b) + j);
-  const int nf = static_cast<int>(free.size());
-  Eigen::MatrixXcd xi = Eigen::MatrixXcd::Zero(r.excitation.rows(), r.excitation.cols());
-  if (nf == 0) return xi;
-  Eigen::MatrixXcd z(nf, nf);
-  for (int p = 0; p < nf; ++p)
-    for (int q = 0; q < nf; ++q) {
-      const int i = free[static_cast<std::size_t>(p)], j = free[static_cast<std::size_t>(q)];
-      const int bi = i / 6, bj = j / 6;
-      const double mij = bi == bj ? bodies[static_cast<std::size_t>(bi)].mass(i % 6, j % 6) : 0.0;
-      const double cij = bi == bj ? bodies[static_cast<std::size_t>(bi)].restoring(i % 6, j % 6) : 0.0;
-      z(p, q) = Complex(-omega * omega * (mij + r.added_mass(i, j)) + cij, -omega * r.damping(i, j));
+  hydro::Study<E> s;
+  s.water = {c.rho, c.g, c.depth};
+  s.frequencies = freq;
+  s.headings.clear();
+  for (double h : c.headings_deg) s.headings.push_back(h * pi / 180.0);
+  for (std::size_t i = 0; i < c.bodies.size(); ++i) {
+    const BodySpec& b = c.bodies[i];
+    const BodyPlan& p = plans[i];
+    hydro::Body<E> body;
+    body.name = b.where;
+    body.mesh = p.mesh;
+    body.reference_point = p.reference_point;
+    body.mass = b.mass;
+    if (b.cog) body.centre_of_gravity = mesh::Point3{(*b.cog)[0], (*b.cog)[1], (*b.cog)[2]};
+    if (b.inertia) {
+      Eigen::Matrix3d m;
+      for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q) m(r, q) = (*b.inertia)[static_cast<std::size_t>(3 * r + q)];
+      body.inertia = m;
     }
-  Eigen::MatrixXcd x(nf, r.excitation.rows());
-  for (int p = 0; p < nf; ++p) x.row(p) = r.excitation.col(free[static_cast<std::size_t>(p)]).transpose();
-  const Eigen::MatrixXcd sol = z.fullPivLu().solve(x);
-  for (int p = 0; p < nf; ++p) xi.col(free[static_cast<std::size_t>(p)]) = sol.row(p).transpose();
-  return xi;
+    const bool on_seabed = b.shape == "bottom_cylinder" || !hydro::bodies_on_seabed(p.mesh.mesh).empty();
+    if (on_seabed && b.fixed && !*b.fixed)
+      throw CaseError(b.where + ".fixed: the body stands on the seabed and cannot float");
+    body.fixed = b.fixed.value_or(on_seabed);
+    const double yaw = b.shape == "mesh" ? 0.0 : b.yaw_deg * pi / 180.0;
+    for (const auto& g : b.generalised_modes)
+      body.generalised_modes.emplace_back(g.name, hydro::vertical_bending(g.order, beam_length(b, p), {b.shape == "mesh" ? p.reference_point[0] : b.x, b.shape == "mesh" ? p.reference_point[1] : b.y, 0.0}, yaw));
+    if (!b.external_stiffness.empty()) body.external_stiffness = square(b.external_stiffness, b.n_modes());
+    if (!b.external_damping.empty()) body.external_damping = square(b.external_damping, b.n_modes());
+    s.bodies.push_back(std::move(body));
+  }
+  for (const auto& m : c.combined_modes) s.combined_modes.push_back({m.name, m.of});
+  for (const auto& k : c.couplings) {
+    hydro::Coupling cp;
+    cp.body_a = k.body_a;
+    cp.body_b = k.body_b;
+    const int n = c.bodies[static_cast<std::size_t>(k.body_a)].n_modes() + c.bodies[static_cast<std::size_t>(k.body_b)].n_modes();
+    if (!k.stiffness.empty()) cp.stiffness = square(k.stiffness, n);
+    if (!k.damping.empty()) cp.damping = square(k.damping, n);
+    s.couplings.push_back(std::move(cp));
+  }
+  s.pressures = pressures;
+  for (const auto& x : c.field_points) s.field_points.push_back({x[0], x[1], x[2]});
+  // the modes and the combined modes' labels, named by their keys
+  for (std::size_t k = 0; k < c.combined_modes.size(); ++k) {
+    hydro::Study<E> partial = s;
+    partial.combined_modes.resize(k + 1);
+    try {
+      (void)hydro::study_modes(partial);
+    } catch (const std::exception& e) {
+      const std::string what = e.what();
+      const auto at = what.find("no mode");
+      throw CaseError(c.combined_modes[k].where + ".of: " + (at == std::string::npos ? what : what.substr(at)));
+    }
+    for (const auto& [label, coefficient] : c.combined_modes[k].of)
+      for (std::size_t i = 0; i < c.bodies.size(); ++i)
+        if (s.bodies[i].fixed && label.rfind("body" + std::to_string(i) + ":", 0) == 0)
+          throw CaseError(c.combined_modes[k].where + ".of." + label + ": " + c.bodies[i].where + " is fixed; its modes do not move");
+  }
+  return s;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -568,11 +498,11 @@ int run(const Options& opt)
   std::vector<double> nus;
   double k_max = 0;
   for (const auto& f : freq) {
-    nus.push_back(f.nu);
-    k_max = std::max(k_max, f.wavenumber);
+    nus.push_back(f.nu());
+    k_max = std::max(k_max, f.wavenumber());
   }
   const double lambda_min = 2 * pi / k_max;
-  const int nb = static_cast<int>(c.bodies.size()), n_modes = 6 * nb, nh = static_cast<int>(c.headings_deg.size());
+  const int nb = static_cast<int>(c.bodies.size()), nh = static_cast<int>(c.headings_deg.size());
 
   // -- boxes and meshes -----------------------------------------------------------------------
   const std::filesystem::path case_dir = std::filesystem::absolute(opt.case_path).parent_path();
@@ -604,11 +534,7 @@ int run(const Options& opt)
     if (b.ref_point) plans[static_cast<std::size_t>(i)].reference_point = *b.ref_point;
   }
   std::vector<mesh::BodyMesh<E>> parts;
-  std::vector<mesh::Point3> refs;
-  for (const auto& p : plans) {
-    parts.push_back(p.mesh);
-    refs.push_back(p.reference_point);
-  }
+  for (const auto& p : plans) parts.push_back(p.mesh);
   const mesh::Mesh<E> combined = mesh::combine(parts);
   try {
     mesh::check_mesh(combined);
@@ -620,16 +546,13 @@ int run(const Options& opt)
     std::fprintf(stderr, "cfebi-run: wrote the mesh to %s (gmsh MSH 4.1)\n", opt.write_mesh.c_str());
   }
 
-  std::vector<BodyMass> masses;
-  for (int i = 0; i < nb; ++i)
-    masses.push_back(body_mass(c.bodies[static_cast<std::size_t>(i)], plans[static_cast<std::size_t>(i)], c, i));
 
   // -- irregular-frequency warnings -----------------------------------------------------------
   std::vector<IrregularWarning> warnings;
   for (int i = 0; i < nb; ++i)
     for (std::size_t fi = 0; fi < freq.size(); ++fi)
-      for (const auto& f : bie::near_irregular_frequencies(boxes[static_cast<std::size_t>(i)].box, freq[fi].nu, irregular_tolerance))
-        warnings.push_back({static_cast<int>(fi), i, freq[fi].omega, std::sqrt(f.nu * c.g), f});
+      for (const auto& f : bie::near_irregular_frequencies(boxes[static_cast<std::size_t>(i)].box, freq[fi].nu(), irregular_tolerance))
+        warnings.push_back({static_cast<int>(fi), i, freq[fi].omega(), std::sqrt(f.nu * c.g), f});
 
   // -- the plan -------------------------------------------------------------------------------
   std::fprintf(stderr, "cfebi-run: %s: %d bodies, depth %s, %zu frequencies (lambda_min = %.4g m), %d headings, mesh_level %d\n",
@@ -663,6 +586,17 @@ int run(const Options& opt)
       throw CaseError("output.field_points: " + (at == std::string::npos ? what : what.substr(at)));
     }
   }
+  // -- the study: bodies, modes, mass properties, couplings (every check before any solve)
+  const bool write_pressures = opt.pressures || c.write_pressures;
+  const hydro::Study<E> study = make_study(c, plans, freq, write_pressures);
+  hydro::StudyModel<E> model;
+  try {
+    model = hydro::prepare_study(study);
+  } catch (const cfebi::invalid_argument& e) {
+    throw CaseError(e.what());
+  }
+  const std::vector<std::string>& modes = model.labels;
+  const int n_modes = static_cast<int>(modes.size());
   if (opt.check_only) {
     std::printf("case is valid: %d bodies, %d nodes, %zu frequencies, %d headings, %zu irregular-frequency warnings\n", nb,
                 combined.n_nodes(), freq.size(), nh, warnings.size());
@@ -681,28 +615,20 @@ int run(const Options& opt)
   if (!std::filesystem::is_directory(dir)) throw CaseError("command line: -o " + opt.output_dir + " is not a directory");
 
   // -- the sweep ------------------------------------------------------------------------------
-  const bool write_pressures = opt.pressures || c.write_pressures;
-  std::vector<FrequencyOut> results;
-  auto sweep = [&](const auto& make_green) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto g0 = make_green(freq.front().nu);
-    const hydro::CoupledSystem<E> system(combined, bie::singular_model(g0));
-    std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J)\n", seconds_since(t0), combined.n_nodes(),
-                 system.surface().n_potential());
-    for (std::size_t i = 0; i < freq.size(); ++i) {
-      const auto g = make_green(freq[i].nu);
-      results.push_back(solve_one(system, g, freq[i], refs, c, write_pressures));
-      std::fprintf(stderr, "cfebi-run: [%zu/%zu] omega = %.6g rad/s, k = %.6g 1/m: %.1f s\n", i + 1, freq.size(), freq[i].omega,
-                   freq[i].wavenumber, results.back().seconds);
-    }
-  };
-  if (std::isfinite(c.depth)) sweep([&](double nu) { return green::FiniteDepthGreen(nu, c.depth); });
-  else sweep([](double nu) { return green::InfiniteDepthGreen(nu); });
+  std::fprintf(stderr, "cfebi-run: %d modes (%d independent), %d of %d bodies free\n", n_modes, model.modes.n_independent(),
+               static_cast<int>(std::count(model.floating.begin(), model.floating.end(), 1)), nb);
+  const hydro::StudyResult result = hydro::solve_study(study, model, [&](int i, double seconds) {
+    const auto& f = freq[static_cast<std::size_t>(i)];
+    std::fprintf(stderr, "cfebi-run: [%d/%zu] omega = %.6g rad/s, k = %.6g 1/m: %.1f s\n", i + 1, freq.size(), f.omega(),
+                 f.wavenumber(), seconds);
+  });
+  std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J), sweep %.1f s\n", result.timing.setup_s, result.n_nodes,
+               result.n_jump_nodes, result.timing.sweep_s);
+  const auto& results = result.results;
 
   // -- output ---------------------------------------------------------------------------------
   using nlohmann::json;
   json out;
-  const std::vector<std::string> modes = hydro::mode_labels(nb);
   json omega = json::array(), wavenumber = json::array(), a = json::array(), bb = json::array();
   json xre = json::array(), xim = json::array(), hre = json::array(), him = json::array();
   auto matrix = [](const Eigen::MatrixXd& m) {
@@ -715,8 +641,8 @@ int run(const Options& opt)
     return rows;
   };
   for (std::size_t i = 0; i < freq.size(); ++i) {
-    omega.push_back(freq[i].omega);
-    wavenumber.push_back(freq[i].wavenumber);
+    omega.push_back(freq[i].omega());
+    wavenumber.push_back(freq[i].wavenumber());
     a.push_back(matrix(results[i].added_mass));
     bb.push_back(matrix(results[i].damping));
     xre.push_back(matrix(results[i].excitation.real()));
@@ -749,6 +675,14 @@ int run(const Options& opt)
   out["excitation_im"] = xim;
   out["excitation_haskind_re"] = hre;
   out["excitation_haskind_im"] = him;
+  json mre = json::array(), mim = json::array();
+  for (std::size_t i = 0; i < freq.size(); ++i) {
+    mre.push_back(matrix(result.motions[i].real()));
+    mim.push_back(matrix(result.motions[i].imag()));
+  }
+  out["motions_re"] = mre;
+  out["motions_im"] = mim;
+  out["timing"] = json{{"setup_s", result.timing.setup_s}, {"sweep_s", result.timing.sweep_s}, {"frequency_s", result.timing.frequency_s}};
   out["irregular_frequency_warnings"] = warn;
   out["rho"] = c.rho;
   out["g"] = c.g;
@@ -764,12 +698,12 @@ int run(const Options& opt)
   for (std::size_t i = 0; i < freq.size(); ++i) {
     for (int r = 0; r < n_modes; ++r)
       for (int s = 0; s < n_modes; ++s)
-        rad << freq[i].omega << ',' << freq[i].wavenumber << ',' << modes[static_cast<std::size_t>(r)] << ','
+        rad << freq[i].omega() << ',' << freq[i].wavenumber() << ',' << modes[static_cast<std::size_t>(r)] << ','
             << modes[static_cast<std::size_t>(s)] << ',' << results[i].added_mass(r, s) << ',' << results[i].damping(r, s) << '\n';
     for (int h = 0; h < nh; ++h)
       for (int r = 0; r < n_modes; ++r) {
         const Complex x = results[i].excitation(h, r), xh = results[i].excitation_haskind(h, r);
-        exc << freq[i].omega << ',' << freq[i].wavenumber << ',' << c.headings_deg[static_cast<std::size_t>(h)] << ','
+        exc << freq[i].omega() << ',' << freq[i].wavenumber() << ',' << c.headings_deg[static_cast<std::size_t>(h)] << ','
             << modes[static_cast<std::size_t>(r)] << ',' << x.real() << ',' << x.imag() << ',' << std::abs(x) << ','
             << std::arg(x) * 180 / pi << ',' << xh.real() << ',' << xh.imag() << ',' << std::abs(xh) << '\n';
       }
@@ -790,22 +724,22 @@ int run(const Options& opt)
   hyd.precision(17);
   mot << "omega,wavenumber,heading_deg,mode,re,im,abs,phase_deg\n";
   for (std::size_t i = 0; i < freq.size(); ++i) {
-    const Eigen::MatrixXcd xi = motions(results[i], masses, freq[i].omega);
+    const Eigen::MatrixXcd& xi = result.motions[i];
     for (int h = 0; h < nh; ++h)
       for (int r = 0; r < n_modes; ++r)
-        mot << freq[i].omega << ',' << freq[i].wavenumber << ',' << c.headings_deg[static_cast<std::size_t>(h)] << ','
+        mot << freq[i].omega() << ',' << freq[i].wavenumber() << ',' << c.headings_deg[static_cast<std::size_t>(h)] << ','
             << modes[static_cast<std::size_t>(r)] << ',' << xi(h, r).real() << ',' << xi(h, r).imag() << ',' << std::abs(xi(h, r))
             << ',' << std::arg(xi(h, r)) * 180 / pi << '\n';
   }
   hyd << "body,floating,volume,mass,cog_x,cog_y,cog_z,ref_x,ref_y,ref_z,C33,C34,C35,C44,C45,C46,C55,C56,"
          "Ixx,Iyy,Izz,Ixy,Ixz,Iyz\n";
   for (int i = 0; i < nb; ++i) {
-    const BodyMass& bm = masses[static_cast<std::size_t>(i)];
-    const auto& h = bm.h;
-    hyd << i << ',' << bm.floating << ',' << h.volume << ',' << h.mass << ',' << h.centre_of_gravity[0] << ',' << h.centre_of_gravity[1]
+    const auto& h = model.hydrostatics[static_cast<std::size_t>(i)];
+    const Eigen::Matrix3d& inertia = model.inertia[static_cast<std::size_t>(i)];
+    hyd << i << ',' << static_cast<int>(model.floating[static_cast<std::size_t>(i)]) << ',' << h.volume << ',' << h.mass << ',' << h.centre_of_gravity[0] << ',' << h.centre_of_gravity[1]
         << ',' << h.centre_of_gravity[2] << ',' << h.reference_point[0] << ',' << h.reference_point[1] << ',' << h.reference_point[2];
-    for (const auto& [r, s] : {std::pair{2, 2}, {2, 3}, {2, 4}, {3, 3}, {3, 4}, {3, 5}, {4, 4}, {4, 5}}) hyd << ',' << bm.restoring(r, s);
-    for (const auto& [r, s] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) hyd << ',' << bm.inertia(r, s);
+    for (const auto& [r, s] : {std::pair{2, 2}, {2, 3}, {2, 4}, {3, 3}, {3, 4}, {3, 5}, {4, 4}, {4, 5}}) hyd << ',' << h.restoring[static_cast<std::size_t>(r)][static_cast<std::size_t>(s)];
+    for (const auto& [r, s] : {std::pair{0, 0}, {1, 1}, {2, 2}, {0, 1}, {0, 2}, {1, 2}}) hyd << ',' << inertia(r, s);
     hyd << '\n';
   }
   write_text(dir / "motions.csv", mot.str());
@@ -817,12 +751,12 @@ int run(const Options& opt)
     pr.precision(17);
     pr << "omega,wavenumber,problem,mode,heading_deg,body,point,x,y,z,nx,ny,nz,weight,p_re,p_im\n";
     for (std::size_t i = 0; i < freq.size(); ++i) {
-      const hydro::BodyPressures& p = *results[i].pressures;
+      const hydro::BodyPressures& p = result.pressures[i];
       auto rows = [&](const char* problem, const std::string& mode, const std::string& heading, const Eigen::VectorXcd& col) {
         for (int q = 0; q < p.n_points(); ++q) {
           const auto& x = p.points[static_cast<std::size_t>(q)];
           const auto& n = p.normals[static_cast<std::size_t>(q)];
-          pr << freq[i].omega << ',' << freq[i].wavenumber << ',' << problem << ',' << mode << ',' << heading << ','
+          pr << freq[i].omega() << ',' << freq[i].wavenumber() << ',' << problem << ',' << mode << ',' << heading << ','
              << p.body[static_cast<std::size_t>(q)] << ',' << q << ',' << x[0] << ',' << x[1] << ',' << x[2] << ',' << n[0]
              << ',' << n[1] << ',' << n[2] << ',' << p.weights[static_cast<std::size_t>(q)] << ',' << col(q).real() << ','
              << col(q).imag() << '\n';
@@ -848,12 +782,12 @@ int run(const Options& opt)
     fo << "omega,wavenumber,problem,mode,heading_deg,point,x,y,z,region,phi_re,phi_im,u_re,u_im,v_re,v_im,w_re,w_im,eta_re,"
           "eta_im\n";
     for (std::size_t i = 0; i < freq.size(); ++i) {
-      const hydro::FieldValues& f = *results[i].field;
+      const hydro::FieldValues& f = result.field[i];
       auto rows = [&](const char* problem, const std::string& mode, const std::string& heading, int col) {
         for (int q = 0; q < f.n_points(); ++q) {
           const auto& x = f.points[static_cast<std::size_t>(q)];
           const Complex eta = f.elevation(q, col);
-          fo << freq[i].omega << ',' << freq[i].wavenumber << ',' << problem << ',' << mode << ',' << heading << ',' << q << ','
+          fo << freq[i].omega() << ',' << freq[i].wavenumber() << ',' << problem << ',' << mode << ',' << heading << ',' << q << ','
              << x[0] << ',' << x[1] << ',' << x[2] << ','
              << (f.region[static_cast<std::size_t>(q)] == hydro::FieldRegion::inner ? "inner" : "outer") << ','
              << f.potential(q, col).real() << ',' << f.potential(q, col).imag();

@@ -63,9 +63,9 @@ TEST_CASE("The FE rule is a type slot: 4-point Gauss agrees with the default 3-p
 
   const auto t0 = std::chrono::steady_clock::now();
   const hydro::CoupledSystem<element::Hex20> system3(body.mesh, bie::singular_model(g));
-  const auto r3 = hydro::solve_frequency(system3, g, ka, {0.0}, {{0, 0, 0}}, water);
+  const auto r3 = hydro::solve_frequency(system3, g, hydro::Frequency::from_nu(ka, water), {0.0}, hydro::ModeSet({{0, 0, 0}}));
   const hydro::CoupledSystem<element::Hex20, Gauss4> system4(body.mesh, bie::singular_model(g));
-  const auto r4 = hydro::solve_frequency(system4, g, ka, {0.0}, {{0, 0, 0}}, water);
+  const auto r4 = hydro::solve_frequency(system4, g, hydro::Frequency::from_nu(ka, water), {0.0}, hydro::ModeSet({{0, 0, 0}}));
   const double elapsed = seconds_since(t0);
 
   // K_s differs: the 20-node brick's stiffness on a curved (non-affine) element is not a
@@ -98,13 +98,14 @@ TEST_CASE("CoupledSolver<Hex20, rule, Green> gives solve_frequency's results and
   const hydro::WaveConditions water;
   using Solver = hydro::CoupledSolver<element::Hex20, Gauss3, green::InfiniteDepthGreen>;
   const Solver solver(body.mesh, water);
-  const auto r = solver.solve(nu, {0.0, 0.5 * pi}, {{0, 0, 0}});
+  const hydro::ModeSet modes({{0, 0, 0}});
+  const auto r = solver.solve(solver.frequency_from_nu(nu), {0.0, 0.5 * pi}, modes);
   const green::InfiniteDepthGreen g(nu);
-  const auto ref = hydro::solve_frequency(solver.system(), g, nu, {0.0, 0.5 * pi}, {{0, 0, 0}}, water);
+  const auto ref = hydro::solve_frequency(solver.system(), g, hydro::Frequency::from_nu(nu, water), {0.0, 0.5 * pi}, hydro::ModeSet({{0, 0, 0}}));
   CHECK((r.added_mass - ref.added_mass).cwiseAbs().maxCoeff() == 0.0);
   CHECK((r.damping - ref.damping).cwiseAbs().maxCoeff() == 0.0);
   CHECK((r.excitation - ref.excitation).cwiseAbs().maxCoeff() == 0.0);
-  CHECK(solver.green(nu).nu() == nu);
+  CHECK(solver.green(solver.frequency_from_nu(nu)).nu() == nu);
   const auto p = solver.pressures(r);
   CHECK(p.diffraction.cols() == 2);
   CHECK(p.radiation.cols() == 6);
@@ -114,7 +115,8 @@ TEST_CASE("CoupledSolver<Hex20, rule, Green> gives solve_frequency's results and
   using Catch::Matchers::Contains;
   CHECK_THROWS_WITH(Finite(body.mesh, water), Contains("finite depth"));
   CHECK_THROWS_WITH(Solver(body.mesh, hydro::WaveConditions{1, 1, 3.0}), Contains("deep water"));
-  CHECK_THROWS_WITH(solver.solve(-1.0, {0.0}, {{0, 0, 0}}), Contains("nu"));
+  CHECK_THROWS_WITH(solver.solve(solver.frequency_from_nu(-1.0), {0.0}, modes), Contains("nu"));
+  CHECK_THROWS_WITH(solver.solve(hydro::Frequency::from_nu(1.0, {1025, 9.81, inf}), {0.0}, modes), Contains("not the solver's"));
 }
 
 TEST_CASE("The body rule (degree + 2 Gauss points) integrates N_a n^B_i dS exactly on curved quadratic faces",
@@ -125,7 +127,7 @@ TEST_CASE("The body rule (degree + 2 Gauss points) integrates N_a n^B_i dS exact
   // translations. The rule of solve_frequency and body_pressures therefore agrees with 5 points
   // to round-off; the default face rule (3 points) differs in the rotation columns only.
   const auto body = test::unit_hemisphere({0.0, 0.0, 1.5, 1.5, 1.5, false});
-  const std::vector<mesh::Point3> ref{{0.2, -0.1, -0.3}};  // off-centre: every moment is non-zero
+  const hydro::ModeSet ref({{0.2, -0.1, -0.3}});  // off-centre: every moment is non-zero
   using Face3 = quadrature::TensorRule<quadrature::GaussLegendre<3>, 2>;
   using Face5 = quadrature::TensorRule<quadrature::GaussLegendre<5>, 2>;
   const Eigen::MatrixXd q4 = hydro::body_normal_loads(body.mesh, ref);

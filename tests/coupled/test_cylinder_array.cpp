@@ -124,7 +124,7 @@ ArrayErrors run_array(const ArrayCase& c)
     const auto t0 = std::chrono::steady_clock::now();
     const green::FiniteDepthGreen g(nu, c.depth);
     if (!system) system = std::make_unique<hydro::CoupledSystem<element::Hex20>>(m, bie::singular_model(g));
-    const auto r = hydro::solve_frequency(*system, g, nu, headings, reference_points, water);
+    const auto r = hydro::solve_frequency(*system, g, hydro::Frequency::from_nu(nu, water), headings, hydro::ModeSet(reference_points));
     const double seconds = seconds_since(t0);
     if (e.n_solved == 0) e.first_seconds = seconds;
     else total_seconds += seconds;

@@ -52,12 +52,12 @@ struct PressureIntegrals {
 
 PressureIntegrals pressure_integrals(const hydro::FrequencyResult& r, const hydro::BodyPressures& p)
 {
-  const double w = r.omega;
+  const double w = r.omega();
   const Eigen::MatrixXcd f = (w * w) * r.added_mass.cast<C>() + C(0, w) * r.damping.cast<C>();
   // integrate_pressures puts column (mode j) of p in row j: F(j, i) = F_ij
-  const Eigen::MatrixXcd fp = hydro::integrate_pressures(p, p.radiation, r.reference_points).transpose();
-  const Eigen::MatrixXcd xp = hydro::integrate_pressures(p, p.diffraction, r.reference_points);
-  const Eigen::MatrixXcd fk = hydro::integrate_pressures(p, p.incident, r.reference_points);
+  const Eigen::MatrixXcd fp = hydro::integrate_pressures(p, p.radiation, r.mode_set).transpose();
+  const Eigen::MatrixXcd xp = hydro::integrate_pressures(p, p.diffraction, r.mode_set);
+  const Eigen::MatrixXcd fk = hydro::integrate_pressures(p, p.incident, r.mode_set);
   return {(fp - f).cwiseAbs().maxCoeff() / f.cwiseAbs().maxCoeff(),
           (xp - r.excitation).cwiseAbs().maxCoeff() / r.excitation.cwiseAbs().maxCoeff(),
           (fk - r.froude_krylov).cwiseAbs().maxCoeff() / r.froude_krylov.cwiseAbs().maxCoeff()};
@@ -79,13 +79,14 @@ TEST_CASE("The incident wave satisfies Laplace, the free-surface and seabed cond
   for (double depth : {inf, 2.0, 0.3}) {
     const hydro::WaveConditions water{1025.0, 9.81, depth};
     const double nu = 0.8;
-    const hydro::IncidentWave w(nu, 0.7, water);
+    const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
+    const hydro::IncidentWave w(f, 0.7);
     const double k = w.wavenumber();
     INFO("depth " << depth << ", k " << k);
     CHECK(test::relative_error(nu, k * (std::isinf(depth) ? 1.0 : std::tanh(k * depth))) < 1e-14);
     // η = (iω/g) φ0 at z = 0: unit amplitude, phase k(x cos β + y sin β)
     const mesh::Point3 s{0.3, -0.4, 0.0};
-    const C eta = C(0, w.omega() / water.gravity) * w.evaluate(s).potential;
+    const C eta = C(0, f.omega() / water.gravity) * w.evaluate(s).potential;
     CHECK(std::abs(eta - w.elevation(s[0], s[1])) < 1e-14);
     CHECK(std::abs(std::abs(eta) - 1.0) < 1e-14);
     CHECK(std::abs(eta - std::exp(C(0, k * (s[0] * std::cos(0.7) + s[1] * std::sin(0.7))))) < 1e-14);
@@ -113,9 +114,10 @@ TEST_CASE("The incident wave satisfies Laplace, the free-surface and seabed cond
     CHECK(std::abs(lap / (h * h)) < 1e-5 * std::abs(v.potential) * k * k);
   }
   // deep water: ω = √(νg), C_g = g/(2ω); finite depth C_g → √(g d) in shallow water
-  CHECK(test::relative_error(hydro::group_velocity(0.5, {1, 9.81, inf}), 9.81 / (2 * std::sqrt(0.5 * 9.81))) < 1e-14);
-  CHECK(test::relative_error(hydro::group_velocity(1e-6, {1, 9.81, 1.0}), std::sqrt(9.81)) < 1e-5);
-  CHECK(test::relative_error(hydro::group_velocity(40.0, {1, 9.81, 1.0}), 9.81 / (2 * std::sqrt(40 * 9.81))) < 1e-14);
+  auto cg = [](double nu, double depth) { return hydro::Frequency::from_nu(nu, {1, 9.81, depth}).group_velocity(); };
+  CHECK(test::relative_error(cg(0.5, inf), 9.81 / (2 * std::sqrt(0.5 * 9.81))) < 1e-14);
+  CHECK(test::relative_error(cg(1e-6, 1.0), std::sqrt(9.81)) < 1e-5);
+  CHECK(test::relative_error(cg(40.0, 1.0), 9.81 / (2 * std::sqrt(40 * 9.81))) < 1e-14);
 }
 
 TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Haskind = direct, energy relation",
@@ -128,7 +130,7 @@ TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Hask
   const auto t0 = std::chrono::steady_clock::now();
   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
   const hydro::WaveConditions water;  // ρ = g = 1, deep
-  const auto r = hydro::solve_frequency(system, g, ka, {0.0, 0.5 * pi, 0.3}, {{0, 0, 0}}, water);
+  const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(ka, water), {0.0, 0.5 * pi, 0.3}, hydro::ModeSet({{0, 0, 0}}));
   const double elapsed = seconds_since(t0);
   REQUIRE(r.added_mass.rows() == 6);
   REQUIRE(r.excitation.rows() == 3);
@@ -140,7 +142,7 @@ TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Hask
   const double haskind = hydro::haskind_error(r);
   // one heading suffices: X at other headings by rotation (axisymmetric body)
   const Eigen::MatrixXcd x_rot = hydro::axisymmetric_excitation(r.excitation.row(0), 8);
-  const Eigen::MatrixXcd be = hydro::energy_relation_damping(x_rot, equally_spaced_headings(8), ka, water);
+  const Eigen::MatrixXcd be = hydro::energy_relation_damping(x_rot, equally_spaced_headings(8), hydro::Frequency::from_nu(ka, water));
   const double energy = (r.damping - be.real()).cwiseAbs().maxCoeff() / r.damping.cwiseAbs().maxCoeff();
   const double energy_imag = be.imag().cwiseAbs().maxCoeff() / r.damping.cwiseAbs().maxCoeff();
   const double e33 = std::abs(be(2, 2).real() - r.damping(2, 2)) / r.damping(2, 2);
@@ -163,13 +165,13 @@ TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Hask
   CHECK(rot < 1e-2);
   // the energy relation holds for the total X, not for its incident-wave part alone
   const Eigen::MatrixXcd fk = hydro::axisymmetric_excitation(r.froude_krylov.row(0), 8);
-  const Eigen::MatrixXcd be_fk = hydro::energy_relation_damping(fk, equally_spaced_headings(8), ka, water);
+  const Eigen::MatrixXcd be_fk = hydro::energy_relation_damping(fk, equally_spaced_headings(8), hydro::Frequency::from_nu(ka, water));
   CHECK(std::abs(be_fk(2, 2).real() - r.damping(2, 2)) > 0.05 * r.damping(2, 2));
 
   // body pressures: Σ w p n^B_i over the points reproduces F_ij = ω²A_ij + iωB_ij and X_i.
   // The same integrals as solve_frequency's (same rule, Q^T φ = Σ_q w_q φ(q) n_i(q)) in another
   // order: round-off (measured ≤ 3e-16); a wrong factor, sign or interpolation is O(1).
-  const auto p = hydro::body_pressures(body.mesh, r, water);
+  const auto p = hydro::body_pressures(body.mesh, r);
   const PressureIntegrals pi_err = pressure_integrals(r, p);
   double area = 0;
   for (double w : p.weights) area += w;
@@ -187,8 +189,6 @@ TEST_CASE("Floating hemisphere, deep water, ka = 1: A, B symmetric, B >= 0, Hask
     const auto& n = p.normals[static_cast<std::size_t>(q)];
     CHECK(x[0] * n[0] + x[1] * n[1] + x[2] * n[2] > 0.99);
   }
-  CHECK_THROWS_WITH(hydro::body_pressures(body.mesh, r, hydro::WaveConditions{1025.0, 1.0, inf}),
-                    Catch::Matchers::Contains("density"));
 }
 
 TEST_CASE("Floating hemisphere in long waves: heave X -> rho g A_wp (real, positive), surge X -> -i omega^2 (rho V + A11)",
@@ -205,8 +205,8 @@ TEST_CASE("Floating hemisphere in long waves: heave X -> rho g A_wp (real, posit
   const green::InfiniteDepthGreen g(ka);
   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
   const hydro::WaveConditions water;
-  const auto r = hydro::solve_frequency(system, g, ka, {0.0}, {{0, 0, 0}}, water);
-  const double c33 = pi, volume = 2.0 / 3.0 * pi, w2 = r.omega * r.omega;
+  const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(ka, water), {0.0}, hydro::ModeSet({{0, 0, 0}}));
+  const double c33 = pi, volume = 2.0 / 3.0 * pi, w2 = r.omega() * r.omega();
   const C x3 = r.excitation(0, 2), x1 = r.excitation(0, 0);
   const C x3_long = c33 - w2 * (volume + r.added_mass(2, 2));
   const C x1_long = C(0, -w2) * (volume + r.added_mass(0, 0));
@@ -229,12 +229,12 @@ TEST_CASE("Floating hemisphere in long waves: heave X -> rho g A_wp (real, posit
   // 7.9 % at every point at ka = 0.1). The scattered part lowers the mean: on the bottom
   // ∫ p7 (−n3) dS = X3 − X3^FK ≈ −ω² A33 < 0, a deficit of about ω² A33/(ρ g A_wp) = 0.059 here
   // (measured area mean 0.946 − 0.013i); a sign error in φ7 would raise it to ≈ 1.05.
-  const auto p = hydro::body_pressures(body.mesh, r, water);
+  const auto p = hydro::body_pressures(body.mesh, r);
   double incident = 0, total = 0;
   C mean = 0;
   for (int q = 0; q < p.n_points(); ++q) {
     const auto& x = p.points[static_cast<std::size_t>(q)];
-    const C hydrostatic = water.density * water.gravity * std::exp(r.wavenumber * x[2]) * std::exp(C(0, r.wavenumber * x[0]));
+    const C hydrostatic = water.density * water.gravity * std::exp(r.wavenumber() * x[2]) * std::exp(C(0, r.wavenumber() * x[0]));
     incident = std::max(incident, std::abs(p.incident(q, 0) - hydrostatic));
     total = std::max(total, std::abs(p.diffraction(q, 0) / hydrostatic - 1.0));
     mean += p.weights[static_cast<std::size_t>(q)] * p.diffraction(q, 0) / hydrostatic;
@@ -261,18 +261,18 @@ TEST_CASE("solve_frequency rejects bad input and names it", "[coupled][hydro][er
   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
   const hydro::WaveConditions water;
   using Catch::Matchers::Contains;
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, -1.0, {0.0}, {{0, 0, 0}}, water), Contains("nu"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 0.0, {0.0}, {{0, 0, 0}}, water), Contains("nu"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 1.0, {std::nan("")}, {{0, 0, 0}}, water), Contains("heading"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 1.0, {0.0}, {{0, 0, 0}, {1, 0, 0}}, water),
-                    Contains("reference points"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 2.0, {0.0}, {{0, 0, 0}}, water), Contains("Green"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 1.0, {0.0}, {{0, 0, 0}}, hydro::WaveConditions{1, 1, 3.0}),
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(-1.0, water), {0.0}, hydro::ModeSet({{0, 0, 0}})), Contains("nu"));
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(0.0, water), {0.0}, hydro::ModeSet({{0, 0, 0}})), Contains("nu"));
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(1.0, water), {std::nan("")}, hydro::ModeSet({{0, 0, 0}})), Contains("heading"));
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(1.0, water), {0.0}, hydro::ModeSet({{0, 0, 0}, {1, 0, 0}})),
+                    Contains("the modes are of 2 bodies, the mesh has 1"));
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(2.0, water), {0.0}, hydro::ModeSet({{0, 0, 0}})), Contains("Green"));
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(1.0, hydro::WaveConditions{1, 1, 3.0}), {0.0}, hydro::ModeSet({{0, 0, 0}})),
                     Contains("depth"));
-  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, 1.0, {0.0}, {{0, 0, 0}}, hydro::WaveConditions{-1, 1, inf}),
+  CHECK_THROWS_WITH(hydro::solve_frequency(system, g, hydro::Frequency::from_nu(1.0, hydro::WaveConditions{-1, 1, inf}), {0.0}, hydro::ModeSet({{0, 0, 0}})),
                     Contains("density"));
-  CHECK_THROWS_WITH(hydro::IncidentWave(1.0, std::nan(""), water), Contains("heading"));
-  CHECK_THROWS_WITH(hydro::energy_relation_damping(Eigen::MatrixXcd::Ones(2, 6), {0.0, 1.0}, 1.0, water),
+  CHECK_THROWS_WITH(hydro::IncidentWave(hydro::Frequency::from_nu(1.0, water), std::nan("")), Contains("heading"));
+  CHECK_THROWS_WITH(hydro::energy_relation_damping(Eigen::MatrixXcd::Ones(2, 6), {0.0, 1.0}, hydro::Frequency::from_nu(1.0, water)),
                     Contains("equally spaced"));
   auto no_body = body.mesh;
   std::erase_if(no_body.boundary_faces, [](const auto& f) { return f.tag.kind == mesh::BoundaryKind::body; });
@@ -317,9 +317,9 @@ std::vector<CylinderForces> maccamy_fuchs_sweep(double depth, const std::vector<
     const auto t0 = std::chrono::steady_clock::now();
     const green::FiniteDepthGreen g(nu, depth);
     if (!system) system = std::make_unique<hydro::CoupledSystem<element::Hex20>>(body.mesh, bie::singular_model(g));
-    const auto r = hydro::solve_frequency(*system, g, nu, {0.0}, {{0, 0, -depth}}, water);
+    const auto r = hydro::solve_frequency(*system, g, hydro::Frequency::from_nu(nu, water), {0.0}, hydro::ModeSet({{0, 0, -depth}}));
     const Eigen::MatrixXcd x_all = hydro::axisymmetric_excitation(r.excitation.row(0), 8);
-    const Eigen::MatrixXd be = hydro::energy_relation_damping(x_all, equally_spaced_headings(8), nu, water).real();
+    const Eigen::MatrixXd be = hydro::energy_relation_damping(x_all, equally_spaced_headings(8), hydro::Frequency::from_nu(nu, water)).real();
     const double energy = (r.damping - be).cwiseAbs().maxCoeff() / r.damping.cwiseAbs().maxCoeff();
     out.push_back({ka, nu, r.excitation(0, 0), r.excitation(0, 4),
                    C(row[table.column("force_re")], row[table.column("force_im")]),
@@ -410,7 +410,7 @@ Identities identities(const hydro::FrequencyResult& r, const hydro::WaveConditio
 {
   return {hydro::asymmetry(r.added_mass, length), hydro::asymmetry(r.damping, length),
           hydro::smallest_eigenvalue_ratio(r.damping, length), hydro::haskind_error(r, length),
-          hydro::energy_relation_error(r, water, length)};
+          hydro::energy_relation_error(r, length)};
 }
 
 }  // namespace
@@ -437,7 +437,7 @@ TEST_CASE("Yawed barge, deep water, 36 headings: A, B symmetric, B >= 0, Haskind
   const hydro::WaveConditions water{1025.0, 9.81, inf};  // SI: the identities are unit-free
   const auto t0 = std::chrono::steady_clock::now();
   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
-  const auto r = hydro::solve_frequency(system, g, nu, equally_spaced_headings(36, 0.1), {{0.0, 0.0, -0.1}}, water);
+  const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(nu, water), equally_spaced_headings(36, 0.1), hydro::ModeSet({{0.0, 0.0, -0.1}}));
   const double elapsed = seconds_since(t0);
   const Identities id = identities(r, water, 1.0);
   INFO("barge level 1, " << body.mesh.n_nodes() << " nodes, 42 right-hand sides, " << elapsed << " s: asym A "
@@ -452,7 +452,7 @@ TEST_CASE("Yawed barge, deep water, 36 headings: A, B symmetric, B >= 0, Haskind
   CHECK(std::abs(r.added_mass(0, 1)) > 0.05 * std::abs(r.added_mass(0, 0)));
   // body pressures (36 headings, rotations about (0, 0, −0.1) with every moment non-zero)
   // integrate to F and X to round-off
-  const auto p = hydro::body_pressures(body.mesh, r, water);
+  const auto p = hydro::body_pressures(body.mesh, r);
   const PressureIntegrals pi_err = pressure_integrals(r, p);
   INFO("barge pressures at " << p.n_points() << " points: radiation " << pi_err.radiation << ", excitation "
                              << pi_err.excitation << ", Froude-Krylov " << pi_err.froude_krylov);
@@ -463,7 +463,7 @@ TEST_CASE("Yawed barge, deep water, 36 headings: A, B symmetric, B >= 0, Haskind
   const std::vector<double> three{0.1, 0.1 + 2 * pi / 3, 0.1 + 4 * pi / 3};
   Eigen::MatrixXcd x3(3, 6);
   for (int h = 0; h < 3; ++h) x3.row(h) = r.excitation.row(12 * h);
-  const Eigen::MatrixXd b3 = hydro::energy_relation_damping(x3, three, nu, water).real();
+  const Eigen::MatrixXd b3 = hydro::energy_relation_damping(x3, three, hydro::Frequency::from_nu(nu, water)).real();
   CHECK((b3 - r.damping).cwiseAbs().maxCoeff() > 0.02 * r.damping.cwiseAbs().maxCoeff());
 }
 
@@ -484,7 +484,7 @@ TEST_CASE("Two hemispheres, each in its own box: identities of the 12 x 12 matri
   const hydro::WaveConditions water;
   const auto t0 = std::chrono::steady_clock::now();
   const hydro::CoupledSystem<element::Hex20> system(m, bie::singular_model(g));
-  const auto r = hydro::solve_frequency(system, g, nu, equally_spaced_headings(36), {{-1.5, 0, 0}, {1.5, 0.5, 0}}, water);
+  const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(nu, water), equally_spaced_headings(36), hydro::ModeSet({{-1.5, 0, 0}, {1.5, 0.5, 0}}));
   const double elapsed = seconds_since(t0);
   REQUIRE(r.n_bodies() == 2);
   REQUIRE(r.modes[8] == "body1:heave");

@@ -159,7 +159,8 @@ TEST_CASE("Field of the floating hemisphere, deep water: manufactured phi and gr
   const auto body = test::unit_hemisphere(box);
   const hydro::WaveConditions water{1.0, 1.0, inf};
   const hydro::CoupledSolver<element::Hex20> solver(body.mesh, water);
-  const green::InfiniteDepthGreen g = solver.green(ka);
+  const hydro::Frequency frequency = solver.frequency_from_nu(ka);
+  const green::InfiniteDepthGreen g = solver.green(frequency);
   const auto& system = solver.system();
   const Manufactured m = manufactured(system, g, ka);
   const hydro::FluidField field(system);
@@ -287,14 +288,14 @@ TEST_CASE("Field of the floating hemisphere, deep water: manufactured phi and gr
   {
     // Heave radiation: the far-field energy flux gives B33 = 2ρg³|c|²/ω⁵ with η3 → c H0⁽¹⁾(kR)
     // (docs/field-output.md "Energy check"), against the near-field B33 of the same solve.
-    const hydro::FrequencyResult r = solver.solve(ka, {0.0}, {{0, 0, 0}});
-    const double k = r.wavenumber, omega = r.omega;
+    const hydro::FrequencyResult r = solver.solve(frequency, {0.0}, hydro::ModeSet({{0, 0, 0}}));
+    const double k = r.wavenumber(), omega = r.omega();
     hydro::FieldOptions options;
     options.velocity = false;
     std::vector<mesh::Point3> pts;
     for (double R : {20.0, 40.0})
       for (double theta : {0.0, 0.6}) pts.push_back({R * std::cos(theta), R * std::sin(theta), 0.0});
-    const hydro::FieldValues f = field.evaluate(r, g, water, pts, options);
+    const hydro::FieldValues f = field.evaluate(r, g, pts, options);
     const double b33 = r.damping(2, 2);
     std::ostringstream list;
     std::vector<double> errors;
@@ -312,7 +313,7 @@ TEST_CASE("Field of the floating hemisphere, deep water: manufactured phi and gr
     // The elevation's sign: the total minus the scattered field on z = 0 is the incident e^{ikx}.
     hydro::FieldOptions scattered = options;
     scattered.total = false;
-    const hydro::FieldValues s = field.evaluate(r, g, water, pts, scattered);
+    const hydro::FieldValues s = field.evaluate(r, g, pts, scattered);
     for (int p = 0; p < f.n_points(); ++p)
       CHECK(test::close(f.elevation(p, 6) - s.elevation(p, 6), std::exp(C(0, k * pts[static_cast<std::size_t>(p)][0])), 1e-12));
   }
@@ -383,7 +384,7 @@ TEST_CASE("The incident wave: elevation e^{ik.x} on z = 0 and grad phi0 in close
       for (int it = 0; it < 200; ++it) (((0.5 * (lo + hi)) * std::tanh(0.5 * (lo + hi) * depth) < nu) ? lo : hi) = 0.5 * (lo + hi);
       k = 0.5 * (lo + hi);
     }
-    const hydro::FieldValues f = hydro::incident_field(nu, headings, water, points);
+    const hydro::FieldValues f = hydro::incident_field(hydro::Frequency::from_nu(nu, water), headings, points);
     for (int h = 0; h < 3; ++h)
       for (int p = 0; p < 4; ++p) {
         const auto& x = points[static_cast<std::size_t>(p)];

@@ -116,9 +116,9 @@ Computed compute(const Model& m, double nua)
   const hydro::CoupledSystem<element::Hex20> system(m.body.mesh, bie::singular_model(g));
   hydro::WaveConditions water;
   water.depth = m.geo.depth;
-  const auto r = hydro::solve_frequency(system, g, nu, {0.0}, {{0, 0, 0}}, water);
+  const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(nu, water), {0.0}, hydro::ModeSet({{0, 0, 0}}));
   Computed c;
-  const double w = r.omega;
+  const double w = r.omega();
   c.real["A11"] = r.added_mass(0, 0);
   c.real["B11"] = r.damping(0, 0) / w;
   c.real["A33"] = r.added_mass(2, 2);

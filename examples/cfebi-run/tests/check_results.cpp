@@ -79,33 +79,39 @@ int main(int argc, char** argv)
     return 1;
   }
   const nlohmann::json r = nlohmann::json::parse(in);
-  std::size_t nf = 0, nh = 0, nb = 0;
+  std::size_t nf = 0, nh = 0, nb = 0, nm = 0;
   for (int i = 2; i + 1 < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--frequencies") nf = std::stoul(argv[++i]);
     else if (a == "--headings") nh = std::stoul(argv[++i]);
     else if (a == "--bodies") nb = std::stoul(argv[++i]);
+    else if (a == "--modes") nm = std::stoul(argv[++i]);
   }
-  const std::size_t nm = 6 * nb;
+  if (nm == 0) nm = 6 * nb;  // rigid modes only unless --modes gives the count with generalised and combined ones
 
-  // -- the keys of issue 7, exactly -----------------------------------------------------------
+  // -- the keys of the case-file interface (docs/case-file.md), exactly ------------------------
   const std::set<std::string> keys{"omega", "wavenumber", "headings_deg", "modes", "added_mass", "damping",
                                    "excitation_re", "excitation_im", "excitation_haskind_re", "excitation_haskind_im",
-                                   "irregular_frequency_warnings", "rho", "g", "depth"};
+                                   "motions_re", "motions_im", "timing", "irregular_frequency_warnings", "rho", "g", "depth"};
   std::set<std::string> present;
   for (const auto& [k, v] : r.items()) present.insert(k);
-  check(present == keys, "results.json has exactly the keys of issue 7");
+  check(present == keys, "results.json has exactly the documented keys");
   if (present != keys) return 1;
   check(shape_is(r["omega"], {nf}) && shape_is(r["wavenumber"], {nf}), "omega and wavenumber: " + std::to_string(nf) + " numbers");
   check(shape_is(r["headings_deg"], {nh}), "headings_deg: " + std::to_string(nh) + " numbers");
   bool modes_ok = r["modes"].is_array() && r["modes"].size() == nm;
   const char* names[6] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  for (std::size_t i = 0; modes_ok && i < nm; ++i)
+  for (std::size_t i = 0; modes_ok && i < 6 * nb; ++i)
     modes_ok = r["modes"][i] == "body" + std::to_string(i / 6) + ":" + names[i % 6];
   check(modes_ok, "modes: body-major body0:surge ... body" + std::to_string(nb - 1) + ":yaw");
   check(shape_is(r["added_mass"], {nf, nm, nm}) && shape_is(r["damping"], {nf, nm, nm}), "added_mass, damping: frequency x mode x mode");
   for (const char* k : {"excitation_re", "excitation_im", "excitation_haskind_re", "excitation_haskind_im"})
     check(shape_is(r[k], {nf, nh, nm}), std::string(k) + ": frequency x heading x mode");
+  for (const char* k : {"motions_re", "motions_im"})
+    check(shape_is(r[k], {nf, nh, nm}), std::string(k) + ": frequency x heading x mode");
+  check(r["timing"].is_object() && r["timing"]["setup_s"].is_number() && r["timing"]["sweep_s"].is_number() &&
+            shape_is(r["timing"]["frequency_s"], {nf}),
+        "timing: setup_s, sweep_s, frequency_s (one per frequency)");
   check(r["irregular_frequency_warnings"].is_array(), "irregular_frequency_warnings is a list");
   check(r["rho"].is_number() && r["g"].is_number() && (r["depth"].is_number() || r["depth"] == "infinite"), "rho, g, depth");
   if (failures) return 1;

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// The coupled finite-element / boundary-integral system of one geometry (DESIGN §2):
+/// The coupled finite-element / boundary-integral system of one geometry (docs/theory.md "The coupled system"):
 ///
 ///   (K_s − ν M_F + K2(ν)) φ = P,   K2 = −W V⁻¹ U on the S_J nodes,
 ///
@@ -13,7 +13,7 @@
 ///   (on S_F) and K2 (on S_J) to the dense retained block, solves it by a dense complex LU for
 ///   all right-hand sides at once, and back-substitutes the interior through the stored real
 ///   factors. No interior pivot depends on ν, so the solve is as robust at the inner region's
-///   Dirichlet-sloshing eigenvalues (DESIGN §4) as anywhere else.
+///   Dirichlet-sloshing eigenvalues (docs/solver.md) as anywhere else.
 /// - `sparse_lu`: a sparse LU of the whole complex system per frequency: the reference path.
 ///
 /// Frequency-independent work — K_s, M_F, the S_J surface, the singular parts of its integral

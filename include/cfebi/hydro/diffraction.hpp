@@ -1,12 +1,13 @@
 #pragma once
 /// \file
-/// Radiation and diffraction of rigid bodies at one frequency, in one coupled solve:
-/// added mass A, damping B (6 n_bodies square, body-major) and the wave exciting forces X per
-/// heading, by direct pressure integration and by the Haskind relation; plus the identity
-/// checks every solver must pass (DESIGN §1): symmetry of A and B, B ≥ 0, Haskind = direct,
-/// and the energy relation B_ij = k/(8πρgC_g) ∫₀^{2π} X_i(β) X_j*(β) dβ.
+/// Radiation and diffraction at one frequency, in one coupled solve: added mass A, damping B
+/// (n_modes square: the rigid modes of every body, then generalised and combined modes,
+/// hydro/modes.hpp) and the wave exciting forces X per heading, by direct pressure integration
+/// and by the Haskind relation; plus the identity checks every solver must pass: symmetry of A
+/// and B, B ≥ 0, Haskind = direct, and the energy relation
+/// B_ij = k/(8πρgC_g) ∫₀^{2π} X_i(β) X_j*(β) dβ.
 ///
-/// Conventions (DESIGN §1, derivations in docs/theory.md "Diffraction and exciting forces"):
+/// Conventions (derivations in docs/theory.md "Diffraction and exciting forces"):
 /// time dependence e^{−iωt}; n^B the body normal into the fluid; the incident wave of unit
 /// amplitude and heading β (direction of propagation, from +x toward +y)
 ///
@@ -24,13 +25,15 @@
 /// up to the integral equation's discretisation error); the energy relation is the independent
 /// check (far-field energy flux against the near-field damping).
 ///
+///   const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
+///   const auto g = hydro::make_green<green::InfiniteDepthGreen>(f);
 ///   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
-///   const auto r = hydro::solve_frequency(system, g, nu, {0.0, pi / 2}, {{0, 0, 0}}, {});
+///   const auto r = hydro::solve_frequency(system, g, f, {0.0, pi / 2}, hydro::ModeSet({{0, 0, 0}}));
 ///   r.excitation(0, 2);   // heave force of heading 0, per unit wave amplitude
 ///
 /// Several bodies: the body faces' BoundaryTag::body ids, sorted ascending, number the bodies
-/// b = 0, 1, …; rows 6b … 6b + 5 are body b's surge, sway, heave, roll, pitch, yaw about
-/// reference_points[b].
+/// b = 0, 1, …; rows 6b … 6b + 5 are body b's surge, sway, heave, roll, pitch, yaw about its
+/// reference point (ModeSet::reference_points).
 ///
 /// Every integral over the bodies (Q, the diffraction load P7, ∫ φ0 n^B_i dS) uses one rule,
 /// BodyQuadrature<E> ((degree + 2)² Gauss points per face: exact for ∫ N_a n^B_i dS on
@@ -39,7 +42,7 @@
 /// F_ij and X_i of the result to round-off (docs/theory.md "Body pressures").
 ///
 /// CoupledSolver<E, VolumeRule, Green, Symmetry> fixes the element, the FE rule and the Green's
-/// function in one type (DESIGN §6; docs/solver.md "Composition at compile time").
+/// function in one type (docs/solver.md "Composition at compile time").
 
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/core/constants.hpp>
@@ -49,7 +52,9 @@
 #include <cfebi/green/green_value.hpp>
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
+#include <cfebi/hydro/modes.hpp>
 #include <cfebi/hydro/radiation.hpp>
+#include <cfebi/hydro/waves.hpp>
 #include <cfebi/mesh/mesh.hpp>
 #include <cfebi/quadrature/tensor_rule.hpp>
 #include <cfebi/special/dispersion.hpp>
@@ -68,93 +73,6 @@
 
 namespace cfebi::hydro {
 
-/// Water properties. Any consistent units: SI (ρ = 1025 kg/m³, g = 9.81 m/s²) or
-/// non-dimensional (ρ = g = 1, lengths in body radii). depth = ∞ is deep water.
-struct WaveConditions {
-  double density = 1.0;
-  double gravity = 1.0;
-  double depth = std::numeric_limits<double>::infinity();
-};
-
-namespace detail {
-inline void check_water(const WaveConditions& w)
-{
-  CFEBI_REQUIRE(std::isfinite(w.density) && w.density > 0, "density " << w.density << " must be positive and finite");
-  CFEBI_REQUIRE(std::isfinite(w.gravity) && w.gravity > 0, "gravity " << w.gravity << " must be positive and finite");
-  CFEBI_REQUIRE(!std::isnan(w.depth) && w.depth > 0, "water depth " << w.depth << " must be positive (inf: deep water)");
-}
-}  // namespace detail
-
-/// Group velocity C_g = dω/dk = (ω/2k)(1 + 2kd/sinh 2kd); deep water g/(2ω).
-inline double group_velocity(double nu, const WaveConditions& water)
-{
-  detail::check_water(water);
-  CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
-  const double omega = std::sqrt(nu * water.gravity);
-  const double k = special::wavenumber(nu, water.depth);
-  if (std::isinf(water.depth)) return 0.5 * omega / k;
-  const double two_kd = 2 * k * water.depth;
-  const double ratio = two_kd > 700 ? 0.0 : two_kd / std::sinh(two_kd);
-  return 0.5 * omega / k * (1 + ratio);
-}
-
-/// The incident wave of unit amplitude: value and gradient of φ0 at a point (z ≤ 0).
-class IncidentWave {
- public:
-  using Complex = std::complex<double>;
-  struct Value {
-    Complex potential;
-    std::array<Complex, 3> gradient;
-  };
-
-  /// ν = ω²/g, heading β in radians (direction of propagation from +x toward +y).
-  IncidentWave(double nu, double heading, const WaveConditions& water = {})
-      : nu_(nu), heading_(heading), depth_(water.depth)
-  {
-    detail::check_water(water);
-    CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
-    CFEBI_REQUIRE(std::isfinite(heading), "heading " << heading << " must be finite");
-    omega_ = std::sqrt(nu * water.gravity);
-    k_ = special::wavenumber(nu, water.depth);
-    amplitude_ = water.gravity / omega_;
-    c_ = std::cos(heading);
-    s_ = std::sin(heading);
-  }
-
-  double nu() const { return nu_; }
-  double omega() const { return omega_; }
-  double wavenumber() const { return k_; }
-  double heading() const { return heading_; }
-
-  /// φ0 and ∇φ0 at x. The depth factors are written with decaying exponentials,
-  /// cosh k(z+d)/cosh kd = (e^{kz} + e^{−k(z+2d)})/(1 + e^{−2kd}), so no kd overflows.
-  Value evaluate(const mesh::Point3& x) const
-  {
-    CFEBI_REQUIRE(x[2] <= 1e-12 * (1 + std::abs(x[0]) + std::abs(x[1])) && (std::isinf(depth_) || x[2] >= -depth_ * (1 + 1e-12)),
-                  "point z = " << x[2] << " is outside the water (depth " << depth_ << ")");
-    double ch = std::exp(k_ * x[2]), sh = ch;
-    if (std::isfinite(depth_)) {
-      const double image = std::exp(-k_ * (x[2] + 2 * depth_));
-      const double scale = 1 + std::exp(-2 * k_ * depth_);
-      ch = (ch + image) / scale;
-      sh = (sh - image) / scale;
-    }
-    const Complex e = std::exp(Complex(0, k_ * (x[0] * c_ + x[1] * s_)));
-    const Complex a = Complex(0, -amplitude_) * e;  // −(ig/ω) e^{ik·x}
-    const Complex ik(0, k_);
-    Value v;
-    v.potential = a * ch;
-    v.gradient = {ik * c_ * a * ch, ik * s_ * a * ch, k_ * a * sh};
-    return v;
-  }
-
-  /// Free-surface elevation η = (iω/g) φ0(x, y, 0) = e^{ik(x cos β + y sin β)}.
-  Complex elevation(double x, double y) const { return std::exp(Complex(0, k_ * (x * c_ + y * s_))); }
-
- private:
-  double nu_, heading_, depth_, omega_ = 0, k_ = 0, amplitude_ = 0, c_ = 1, s_ = 0;
-};
-
 /// The distinct BoundaryTag::body ids of the mesh's body faces, ascending (body b ↔ ids[b]).
 template <class E>
 std::vector<int> body_ids(const mesh::Mesh<E>& mesh)
@@ -166,16 +84,6 @@ std::vector<int> body_ids(const mesh::Mesh<E>& mesh)
   ids.erase(std::unique(ids.begin(), ids.end()), ids.end());
   CFEBI_REQUIRE(!ids.empty(), "the mesh has no body faces (BoundaryKind::body)");
   return ids;
-}
-
-/// Mode labels, body-major: "body0:surge", …, "body0:yaw", "body1:surge", …
-inline std::vector<std::string> mode_labels(int n_bodies)
-{
-  std::vector<std::string> out;
-  for (int b = 0; b < n_bodies; ++b)
-    for (int j = 0; j < 6; ++j)
-      out.push_back("body" + std::to_string(b) + ":" + std::string(to_string(static_cast<RigidMode>(j))));
-  return out;
 }
 
 /// The rule of every integral over the bodies in solve_frequency and of body_pressures:
@@ -207,65 +115,59 @@ void for_each_body_point(const mesh::Mesh<E>& mesh, const std::vector<int>& ids,
 }
 }  // namespace detail
 
-/// Q (n_nodes × 6 n_bodies): Q(a, 6b + j) = ∫_{S_B^b} n^B_j N_a dS over the faces of body b,
-/// generalised normal about reference_points[b] (radiation.hpp's body_normal_loads, per body),
-/// by the face rule Rule.
+/// Q (n_nodes × n_modes): Q(a, i) = ∫_{S_B} n^B_i N_a dS, n^B_i = u_i · n^B the generalised normal
+/// of mode i (on the faces of the bodies that mode i moves), by the face rule Rule.
 template <class E, class Rule = BodyQuadrature<E>>
-Eigen::MatrixXd body_normal_loads(const mesh::Mesh<E>& mesh, const std::vector<mesh::Point3>& reference_points)
+Eigen::MatrixXd body_normal_loads(const mesh::Mesh<E>& mesh, const ModeSet& modes)
 {
+  using Face = typename E::FaceElement;
   const std::vector<int> ids = body_ids(mesh);
-  CFEBI_REQUIRE(reference_points.size() == ids.size(), "got " << reference_points.size()
-                                                              << " reference points for " << ids.size()
-                                                              << " bodies (body faces' ids)");
-  const int nb = static_cast<int>(ids.size());
-  Eigen::MatrixXd q(mesh.n_nodes(), 6 * nb);
-  for (int b = 0; b < nb; ++b)
-    for (int j = 0; j < 6; ++j)
-      q.col(6 * b + j) = fem::assemble_face_load<E, Rule>(
-          mesh,
-          [&](const mesh::BoundaryFace& f) { return f.tag.kind == mesh::BoundaryKind::body && f.tag.body == ids[b]; },
-          [&](const auto& x, const auto& n, const mesh::BoundaryFace&) {
-            const mesh::Point3 n_body{-n[0], -n[1], -n[2]};
-            return generalised_normal({x[0], x[1], x[2]}, n_body, reference_points[b])[static_cast<std::size_t>(j)];
-          });
+  CFEBI_REQUIRE(modes.n_bodies() == static_cast<int>(ids.size()),
+                "the modes are of " << modes.n_bodies() << " bodies, the mesh has " << ids.size() << " (body faces' ids)");
+  Eigen::MatrixXd q = Eigen::MatrixXd::Zero(mesh.n_nodes(), modes.n_modes());
+  Eigen::VectorXd n_i(modes.n_modes());
+  detail::for_each_body_point<E, Rule>(mesh, ids, [&](int b, int, const auto& s, double w, const auto& nodes) {
+    modes.normals(b, {s.x[0], s.x[1], s.x[2]}, {-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]}, n_i);
+    for (int a = 0; a < Face::n_nodes; ++a) q.row(nodes[a]) += (w * s.shape[a]) * n_i.transpose();
+  });
   return q;
 }
 
 /// The incident-wave data on the bodies, for each heading h:
 ///   load(a, h)     = ∫_{S_B} (∂φ0/∂n^B) N_a dS     (the diffraction load of the weak form)
-///   froude_krylov(h, i) = ∫_{S_B^b} φ0 n^B_i dS   (i = 6b + j)
+///   froude_krylov(h, i) = ∫_{S_B} φ0 n^B_i dS       (mode i)
 /// by the face rule Rule (default one point more per direction than the element's rule, since
 /// φ0 oscillates along the body).
 struct IncidentWaveData {
   Eigen::MatrixXcd load;           ///< n_nodes × n_headings
-  Eigen::MatrixXcd froude_krylov;  ///< n_headings × 6 n_bodies
+  Eigen::MatrixXcd froude_krylov;  ///< n_headings × n_modes
 };
 
 template <class E, class Rule = BodyQuadrature<E>>
-IncidentWaveData incident_wave_data(const mesh::Mesh<E>& mesh, double nu, const std::vector<double>& headings,
-                                    const std::vector<mesh::Point3>& reference_points, const WaveConditions& water)
+IncidentWaveData incident_wave_data(const mesh::Mesh<E>& mesh, const Frequency& f, const std::vector<double>& headings,
+                                    const ModeSet& modes)
 {
   using Face = typename E::FaceElement;
   using Complex = std::complex<double>;
   const std::vector<int> ids = body_ids(mesh);
-  CFEBI_REQUIRE(reference_points.size() == ids.size(), "got " << reference_points.size()
-                                                              << " reference points for " << ids.size()
-                                                              << " bodies (body faces' ids)");
+  CFEBI_REQUIRE(modes.n_bodies() == static_cast<int>(ids.size()),
+                "the modes are of " << modes.n_bodies() << " bodies, the mesh has " << ids.size() << " (body faces' ids)");
   std::vector<IncidentWave> waves;
-  for (double beta : headings) waves.emplace_back(nu, beta, water);
+  for (double beta : headings) waves.emplace_back(f, beta);
   const int nh = static_cast<int>(headings.size());
   IncidentWaveData out;
   out.load = Eigen::MatrixXcd::Zero(mesh.n_nodes(), nh);
-  out.froude_krylov = Eigen::MatrixXcd::Zero(nh, 6 * static_cast<int>(ids.size()));
+  out.froude_krylov = Eigen::MatrixXcd::Zero(nh, modes.n_modes());
+  Eigen::VectorXd n_i(modes.n_modes());
   detail::for_each_body_point<E, Rule>(mesh, ids, [&](int b, int, const auto& s, double w, const auto& nodes) {
     const mesh::Point3 p{s.x[0], s.x[1], s.x[2]};
     const mesh::Point3 n_body{-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]};
-    const auto gn = generalised_normal(p, n_body, reference_points[static_cast<std::size_t>(b)]);
+    modes.normals(b, p, n_body, n_i);
     for (int h = 0; h < nh; ++h) {
       const auto v = waves[static_cast<std::size_t>(h)].evaluate(p);
       const Complex dn = v.gradient[0] * n_body[0] + v.gradient[1] * n_body[1] + v.gradient[2] * n_body[2];
       for (int a = 0; a < Face::n_nodes; ++a) out.load(nodes[a], h) += w * s.shape[a] * dn;
-      for (int j = 0; j < 6; ++j) out.froude_krylov(h, 6 * b + j) += w * gn[static_cast<std::size_t>(j)] * v.potential;
+      out.froude_krylov.row(h) += (w * v.potential) * n_i.transpose().cast<Complex>();
     }
   });
   return out;
@@ -273,98 +175,87 @@ IncidentWaveData incident_wave_data(const mesh::Mesh<E>& mesh, double nu, const 
 
 /// Everything one frequency gives (see the file comment for the formulas).
 struct FrequencyResult {
-  double nu = 0;          ///< ω²/g
-  double omega = 0;       ///< √(ν g)
-  double wavenumber = 0;  ///< k, the real root of ν = k tanh kd (deep water k = ν)
+  Frequency frequency = Frequency::from_nu(1.0, {});  ///< ω, ν, k and the water of the solve
   std::vector<double> headings;     ///< radians, direction of propagation from +x toward +y
   std::vector<int> body_ids;        ///< BoundaryTag::body of body b = 0, 1, …
-  std::vector<std::string> modes;   ///< 6 per body, body-major: "body0:surge" … "body0:yaw", …
-  Eigen::MatrixXd added_mass;       ///< (6 n_bodies)²: A_ij, force i per unit acceleration of mode j
-  Eigen::MatrixXd damping;          ///< (6 n_bodies)²: B_ij, force i per unit velocity of mode j
-  Eigen::MatrixXcd excitation;           ///< n_headings × 6 n_bodies, direct, per unit wave amplitude
+  ModeSet mode_set;                 ///< the modes of the rows and columns below
+  std::vector<std::string> modes;   ///< their labels: "body0:surge" … "body0:yaw", …, generalised, combined
+  Eigen::MatrixXd added_mass;       ///< n_modes²: A_ij, force i per unit acceleration of mode j
+  Eigen::MatrixXd damping;          ///< n_modes²: B_ij, force i per unit velocity of mode j
+  Eigen::MatrixXcd excitation;           ///< n_headings × n_modes, direct, per unit wave amplitude
   Eigen::MatrixXcd excitation_haskind;   ///< the same by the Haskind relation
   Eigen::MatrixXcd froude_krylov;        ///< the incident-wave part −iωρ ∫ φ0 n^B_i dS of both
-  Eigen::MatrixXcd radiation_potential;    ///< n_nodes × 6 n_bodies, φ_j per unit displacement
+  Eigen::MatrixXcd radiation_potential;    ///< n_nodes × n_modes, φ_j per unit displacement
   Eigen::MatrixXcd diffraction_potential;  ///< n_nodes × n_headings, scattered φ7 per unit amplitude
-  /// ∂φ_j/∂n and ∂φ7/∂n on S_J (n out of the boxes, into V2), face-wise: n_flux × 6 n_bodies and
+  /// ∂φ_j/∂n and ∂φ7/∂n on S_J (n out of the boxes, into V2), face-wise: n_flux × n_modes and
   /// n_flux × n_headings, numbered by the system's surface().element_flux (CoupledSystem::
   /// solve_with_flux). The data of the field outside the boxes (hydro/field.hpp).
   Eigen::MatrixXcd radiation_flux;
   Eigen::MatrixXcd diffraction_flux;
-  std::vector<mesh::Point3> reference_points;  ///< centre of body b's rotations
-  double density = 0;                          ///< ρ of the solve (the pressures' factor)
 
+  double nu() const { return frequency.nu(); }
+  double omega() const { return frequency.omega(); }
+  double wavenumber() const { return frequency.wavenumber(); }
+  const WaveConditions& water() const { return frequency.water(); }
+  const std::vector<mesh::Point3>& reference_points() const { return mode_set.reference_points(); }
   int n_bodies() const { return static_cast<int>(body_ids.size()); }
   int n_modes() const { return static_cast<int>(modes.size()); }
   int n_headings() const { return static_cast<int>(headings.size()); }
 };
 
-namespace detail {
-template <class Green>
-void check_green(const Green& g, double nu, const WaveConditions& water)
-{
-  if constexpr (requires { g.nu(); })
-    CFEBI_REQUIRE(std::abs(g.nu() - nu) <= 1e-12 * nu,
-                  "the Green's function is for nu = " << g.nu() << ", the solve for nu = " << nu);
-  if constexpr (requires { g.depth(); })
-    CFEBI_REQUIRE(g.depth() == water.depth,
-                  "the Green's function is for depth " << g.depth() << ", the water depth is " << water.depth);
-  else
-    CFEBI_REQUIRE(std::isinf(water.depth), "a Green's function without depth() is deep water; the water depth is "
-                                               << water.depth);
-}
-}  // namespace detail
-
-/// Radiation of the six rigid modes of every body and diffraction of every heading at
-/// ν = ω²/g, in one coupled solve with 6 n_bodies + n_headings right-hand sides. g must be the
-/// Green's function for this ν and depth (its singular model the system's).
+/// Radiation of every mode of `modes` and diffraction of every heading at frequency f, in one
+/// coupled solve with n_modes + n_headings right-hand sides. g must be f's Green's function
+/// (make_green(f); its singular model the system's).
 template <class E, class VolumeRule, class FaceRule, class Green>
-FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Green& g, double nu,
-                                const std::vector<double>& headings,
-                                const std::vector<mesh::Point3>& reference_points, const WaveConditions& water)
+FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Green& g, const Frequency& f,
+                                const std::vector<double>& headings, const ModeSet& modes)
 {
   using Complex = std::complex<double>;
-  detail::check_water(water);
-  CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
   for (std::size_t h = 0; h < headings.size(); ++h)
     CFEBI_REQUIRE(std::isfinite(headings[h]), "heading " << h << " is " << headings[h] << ", must be finite");
-  detail::check_green(g, nu, water);
+  detail::check_green(g, f);
   const auto& mesh = system.mesh();
+  const double density = f.water().density;
   FrequencyResult r;
-  r.nu = nu;
-  r.omega = std::sqrt(nu * water.gravity);
-  r.wavenumber = special::wavenumber(nu, water.depth);
+  r.frequency = f;
   r.headings = headings;
   r.body_ids = body_ids(mesh);
-  r.modes = mode_labels(r.n_bodies());
-  r.reference_points = reference_points;
-  r.density = water.density;
-  const Eigen::MatrixXd q = body_normal_loads(mesh, reference_points);  // checks the count
-  const IncidentWaveData inc = incident_wave_data(mesh, nu, headings, reference_points, water);
+  r.mode_set = modes;
+  r.modes = modes.labels();
+  const Eigen::MatrixXd q = body_normal_loads(mesh, modes);  // checks the count
+  const IncidentWaveData inc = incident_wave_data(mesh, f, headings, modes);
   const int nm = static_cast<int>(q.cols()), nh = static_cast<int>(headings.size());
 
   Eigen::MatrixXcd loads(mesh.n_nodes(), nm + nh);
   loads.leftCols(nm) = q.cast<Complex>();
   loads.rightCols(nh) = inc.load;
   Eigen::MatrixXcd flux;
-  const Eigen::MatrixXcd solution = system.solve_with_flux(g, nu, loads, flux);
+  const Eigen::MatrixXcd solution = system.solve_with_flux(g, f.nu(), loads, flux);
   const Eigen::MatrixXcd psi = solution.leftCols(nm);
-  const Complex i_omega(0, r.omega);
+  const Complex i_omega(0, f.omega());
   const Eigen::MatrixXcd qc = q.cast<Complex>();
 
   const Eigen::MatrixXcd qpsi = qc.transpose() * psi;
-  r.added_mass = water.density * qpsi.real();
-  r.damping = water.density * r.omega * qpsi.imag();
+  r.added_mass = density * qpsi.real();
+  r.damping = density * f.omega() * qpsi.imag();
   r.radiation_potential = i_omega * psi;
   r.diffraction_potential = solution.rightCols(nh);
   r.radiation_flux = i_omega * flux.leftCols(nm);
   r.diffraction_flux = flux.rightCols(nh);
 
-  const Complex factor = -i_omega * water.density;  // −iωρ
+  const Complex factor = -i_omega * density;  // −iωρ
   r.froude_krylov = factor * inc.froude_krylov;
   r.excitation = factor * (inc.froude_krylov + (qc.transpose() * r.diffraction_potential).transpose());
   r.excitation_haskind = factor * (inc.froude_krylov + (psi.transpose() * inc.load).transpose());
   return r;
+}
+
+/// The same with the Green's function made from f (make_green<Green>(f)).
+template <class Green, class E, class VolumeRule, class FaceRule>
+FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Frequency& f,
+                                const std::vector<double>& headings, const ModeSet& modes)
+{
+  return solve_frequency(system, make_green<Green>(f), f, headings, modes);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -397,27 +288,22 @@ struct BodyPressures {
 /// the points of Rule (default BodyQuadrature<E>, the rule of solve_frequency's body integrals,
 /// so that integrate_pressures reproduces r's forces to round-off).
 template <class E, class Rule = BodyQuadrature<E>>
-BodyPressures body_pressures(const mesh::Mesh<E>& mesh, const FrequencyResult& r, const WaveConditions& water)
+BodyPressures body_pressures(const mesh::Mesh<E>& mesh, const FrequencyResult& r)
 {
   static_assert(CompileTimeRule<Rule, E::dim - 1>, "body_pressures<E, Rule>: Rule must be a compile-time rule on the face");
   using Face = typename E::FaceElement;
   using Complex = std::complex<double>;
-  detail::check_water(water);
   CFEBI_REQUIRE(r.radiation_potential.rows() == mesh.n_nodes() && r.diffraction_potential.rows() == mesh.n_nodes(),
                 "the result has potentials on " << r.radiation_potential.rows() << " nodes, the mesh has "
                                                 << mesh.n_nodes());
   CFEBI_REQUIRE(r.diffraction_potential.cols() == r.n_headings() && r.radiation_potential.cols() == r.n_modes(),
                 "the result's potentials do not match its " << r.n_modes() << " modes and " << r.n_headings()
                                                             << " headings");
-  CFEBI_REQUIRE(water.density == r.density && std::abs(std::sqrt(r.nu * water.gravity) - r.omega) <= 1e-12 * r.omega,
-                "the water (density " << water.density << ", gravity " << water.gravity
-                                      << ") is not the one of the solve (density " << r.density << ", omega " << r.omega
-                                      << " at nu " << r.nu << ")");
   const std::vector<int> ids = body_ids(mesh);
   CFEBI_REQUIRE(ids == r.body_ids, "the mesh's bodies are not the result's");
   std::vector<IncidentWave> waves;
-  for (double beta : r.headings) waves.emplace_back(r.nu, beta, water);
-  const Complex factor(0, r.omega * water.density);  // iωρ
+  for (double beta : r.headings) waves.emplace_back(r.frequency, beta);
+  const Complex factor(0, r.omega() * r.water().density);  // iωρ
   const int nm = r.n_modes(), nh = r.n_headings();
 
   BodyPressures out;
@@ -461,31 +347,29 @@ BodyPressures body_pressures(const mesh::Mesh<E>& mesh, const FrequencyResult& r
 }
 
 /// The generalised forces of pressure columns p (n_points × n_columns, e.g. BodyPressures::
-/// radiation or diffraction): F(c, 6b + i) = −Σ_{q on body b} w_q p(q, c) n^B_i(q), n^B_i about
-/// reference_points[b]. Radiation columns give F_ij = ω² A_ij + iω B_ij (as F(j, i)); diffraction
-/// columns the exciting forces X (n_headings × 6 n_bodies, the layout of FrequencyResult).
-inline Eigen::MatrixXcd integrate_pressures(const BodyPressures& s, const Eigen::MatrixXcd& p,
-                                            const std::vector<mesh::Point3>& reference_points)
+/// radiation or diffraction): F(c, i) = −Σ_q w_q p(q, c) n^B_i(q) for every mode i of `modes`.
+/// Radiation columns give F_ij = ω² A_ij + iω B_ij (as F(j, i)); diffraction columns the
+/// exciting forces X (n_headings × n_modes, the layout of FrequencyResult).
+inline Eigen::MatrixXcd integrate_pressures(const BodyPressures& s, const Eigen::MatrixXcd& p, const ModeSet& modes)
 {
   CFEBI_REQUIRE(p.rows() == s.n_points(), "pressures have " << p.rows() << " rows for " << s.n_points() << " points");
-  const int nb = static_cast<int>(reference_points.size());
-  Eigen::MatrixXcd f = Eigen::MatrixXcd::Zero(p.cols(), 6 * nb);
+  const int nb = modes.n_bodies();
+  Eigen::MatrixXcd f = Eigen::MatrixXcd::Zero(p.cols(), modes.n_modes());
+  Eigen::VectorXd n_i(modes.n_modes());
   for (int q = 0; q < s.n_points(); ++q) {
     const int b = s.body[static_cast<std::size_t>(q)];
-    CFEBI_REQUIRE(b >= 0 && b < nb, "point " << q << " is on body " << b << ", " << nb << " reference points given");
-    const auto gn = generalised_normal(s.points[static_cast<std::size_t>(q)], s.normals[static_cast<std::size_t>(q)],
-                                       reference_points[static_cast<std::size_t>(b)]);
-    const double w = s.weights[static_cast<std::size_t>(q)];
-    for (int i = 0; i < 6; ++i) f.col(6 * b + i) -= (w * gn[static_cast<std::size_t>(i)]) * p.row(q).transpose();
+    CFEBI_REQUIRE(b >= 0 && b < nb, "point " << q << " is on body " << b << ", the modes are of " << nb << " bodies");
+    modes.normals(b, s.points[static_cast<std::size_t>(q)], s.normals[static_cast<std::size_t>(q)], n_i);
+    f -= (s.weights[static_cast<std::size_t>(q)] * p.row(q).transpose()) * n_i.transpose().cast<std::complex<double>>();
   }
   return f;
 }
 
 // ---------------------------------------------------------------------------------------------
-// Compile-time composition (DESIGN §6): CoupledSolver<E, VolumeRule, Green, Symmetry>.
+// Compile-time composition: CoupledSolver<E, VolumeRule, Green, Symmetry>.
 
 /// The trivial symmetry group: the mesh covers the whole fluid domain. The only group
-/// implemented; reflection groups (DESIGN §5) will be further types of this slot.
+/// implemented; reflection groups (docs/theory.md "Symmetry") will be further types of this slot.
 struct NoSymmetry {};
 
 /// A Green's function type the CoupledSolver can build per frequency: GreenFunction, made from
@@ -502,7 +386,8 @@ concept WaveGreenFunction = green::GreenFunction<G> && (std::constructible_from<
 ///   using Solver = hydro::CoupledSolver<element::Hex20, quadrature::TensorRule<quadrature::GaussLegendre<3>, 3>,
 ///                                       green::InfiniteDepthGreen>;
 ///   const Solver solver(body.mesh, {1.0, 1.0, inf});       // setup, once per geometry
-///   const hydro::FrequencyResult r = solver.solve(nu, headings, {{0, 0, 0}});
+///   const hydro::ModeSet modes({{0, 0, 0}});                // six rigid modes of one body
+///   const hydro::FrequencyResult r = solver.solve(solver.frequency_from_nu(nu), headings, modes);
 ///
 /// It owns the CoupledSystem<E, VolumeRule> and builds Green(ν) or Green(ν, depth) per frequency.
 template <class E, class VolumeRule = fem::DefaultRule<E>, class Green = green::InfiniteDepthGreen, class Symmetry = NoSymmetry>
@@ -512,7 +397,7 @@ class CoupledSolver {
                 "(green::GreenFunction, constructible from (nu) or (nu, depth), with bie::singular_model), "
                 "e.g. green::InfiniteDepthGreen or green::FiniteDepthGreen");
   static_assert(std::same_as<Symmetry, NoSymmetry>,
-                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet (DESIGN §5); "
+                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet; "
                 "the only Symmetry is hydro::NoSymmetry");
 
  public:
@@ -521,41 +406,46 @@ class CoupledSolver {
   using SymmetryGroup = Symmetry;
 
   CoupledSolver(const mesh::Mesh<E>& mesh, const WaveConditions& water, SolveStrategy strategy = SolveStrategy::frontal)
-      : water_(checked(water)), system_(mesh, bie::singular_model(green(1.0)), strategy)
+      : water_(checked(water)), system_(mesh, bie::singular_model(make_green<Green>(Frequency::from_nu(1.0, water))), strategy)
   {
   }
 
   const System& system() const { return system_; }
   const WaveConditions& water() const { return water_; }
 
-  /// The Green's function at ν for this solver's depth.
-  Green green(double nu) const
+  /// A frequency in this solver's water.
+  Frequency frequency_from_omega(double omega) const { return Frequency::from_omega(omega, water_); }
+  Frequency frequency_from_nu(double nu) const { return Frequency::from_nu(nu, water_); }
+
+  /// The Green's function at frequency f (f's water must be this solver's).
+  Green green(const Frequency& f) const
   {
-    if constexpr (std::constructible_from<Green, double, double>) {
-      CFEBI_REQUIRE(std::isfinite(water_.depth), "the Green's function type is for finite depth, the water is deep");
-      return Green(nu, water_.depth);
-    } else {
-      CFEBI_REQUIRE(std::isinf(water_.depth), "the Green's function type is for deep water, the depth is " << water_.depth);
-      return Green(nu);
-    }
+    check_frequency(f);
+    return make_green<Green>(f);
   }
 
-  /// solve_frequency at ν = ω²/g (headings in radians, one reference point per body).
-  FrequencyResult solve(double nu, const std::vector<double>& headings,
-                        const std::vector<mesh::Point3>& reference_points) const
+  /// solve_frequency at f (headings in radians) for the given modes.
+  FrequencyResult solve(const Frequency& f, const std::vector<double>& headings, const ModeSet& modes) const
   {
-    CFEBI_REQUIRE(std::isfinite(nu) && nu > 0, "frequency nu = " << nu << " must be positive");
-    return solve_frequency(system_, green(nu), nu, headings, reference_points, water_);
+    return solve_frequency(system_, green(f), f, headings, modes);
   }
 
   /// The pressures of a result of this solver (body_pressures on its mesh).
-  BodyPressures pressures(const FrequencyResult& r) const { return body_pressures(system_.mesh(), r, water_); }
+  BodyPressures pressures(const FrequencyResult& r) const { return body_pressures(system_.mesh(), r); }
 
  private:
   static const WaveConditions& checked(const WaveConditions& w)
   {
     detail::check_water(w);
     return w;
+  }
+  void check_frequency(const Frequency& f) const
+  {
+    const WaveConditions& w = f.water();
+    CFEBI_REQUIRE(w.density == water_.density && w.gravity == water_.gravity && w.depth == water_.depth,
+                  "the frequency's water (density " << w.density << ", gravity " << w.gravity << ", depth " << w.depth
+                                                   << ") is not the solver's (" << water_.density << ", " << water_.gravity
+                                                   << ", " << water_.depth << ")");
   }
 
   WaveConditions water_;
@@ -616,8 +506,7 @@ inline double smallest_eigenvalue_ratio(const Eigen::MatrixXd& damping, double l
 /// exact for trigonometric polynomials of degree < n). Complex: its imaginary part is 0 in
 /// the continuous problem (docs/theory.md), a further check.
 inline Eigen::MatrixXcd energy_relation_damping(const Eigen::MatrixXcd& excitation,
-                                                const std::vector<double>& headings, double nu,
-                                                const WaveConditions& water)
+                                                const std::vector<double>& headings, const Frequency& f)
 {
   const int n = static_cast<int>(headings.size());
   CFEBI_REQUIRE(n >= 1 && excitation.rows() == n, "excitation has " << excitation.rows() << " rows for " << n
@@ -636,8 +525,8 @@ inline Eigen::MatrixXcd energy_relation_damping(const Eigen::MatrixXcd& excitati
   for (int h = 0; h < n; ++h)
     CFEBI_REQUIRE(offsets[static_cast<std::size_t>(h)] == h, "headings must cover 2 pi once: "
                                                                << n << " equally spaced directions");
-  const double k = special::wavenumber(nu, water.depth);
-  const double factor = k / (8 * pi * water.density * water.gravity * group_velocity(nu, water)) * step;
+  const WaveConditions& water = f.water();
+  const double factor = f.wavenumber() / (8 * pi * water.density * water.gravity * f.group_velocity()) * step;
   return factor * (excitation.transpose() * excitation.conjugate());
 }
 
@@ -663,9 +552,9 @@ inline Eigen::MatrixXcd axisymmetric_excitation(const Eigen::RowVectorXcd& x0, i
 
 /// max |B − B_E| / max |B| of the non-dimensional matrices, B_E = Re energy_relation_damping
 /// (the result's headings must be equally spaced over 2π).
-inline double energy_relation_error(const FrequencyResult& r, const WaveConditions& water, double length = 1.0)
+inline double energy_relation_error(const FrequencyResult& r, double length = 1.0)
 {
-  const Eigen::MatrixXd be = energy_relation_damping(r.excitation, r.headings, r.nu, water).real();
+  const Eigen::MatrixXd be = energy_relation_damping(r.excitation, r.headings, r.frequency).real();
   const Eigen::MatrixXd b = nondimensional(r.damping, length);
   const double scale = b.cwiseAbs().maxCoeff();
   CFEBI_REQUIRE(scale > 0, "energy_relation_error: the damping is zero");

@@ -2,7 +2,7 @@
 /// \file
 /// The wave field anywhere in the fluid: potential φ, velocity ∇φ (complex amplitudes; the
 /// physical velocity is Re{∇φ e^{−iωt}}) and, on z = 0, the free-surface elevation
-/// η = (iω/g) φ (DESIGN §1; for the incident wave η0 = A e^{ik(x cos β + y sin β)}), at a list of
+/// η = (iω/g) φ (docs/theory.md "Field output"; for the incident wave η0 = A e^{ik(x cos β + y sin β)}), at a list of
 /// points (docs/field-output.md).
 ///
 /// Inside a box (V1) the finite-element solution is interpolated: the point is located in an
@@ -29,9 +29,10 @@
 /// box but in no element (inside a body). FluidField::classify makes these checks alone.
 ///
 ///   const hydro::CoupledSolver<element::Hex20> solver(body.mesh, water);
-///   const hydro::FrequencyResult r = solver.solve(nu, {0.0}, {{0, 0, 0}});
+///   const hydro::Frequency f0 = solver.frequency_from_nu(nu);
+///   const hydro::FrequencyResult r = solver.solve(f0, {0.0}, hydro::ModeSet({{0, 0, 0}}));
 ///   const hydro::FluidField field(solver.system());
-///   const hydro::FieldValues f = field.evaluate(r, solver.green(nu), water, {{3, 0, 0}, {0, 0, -2}});
+///   const hydro::FieldValues f = field.evaluate(r, solver.green(f0), {{3, 0, 0}, {0, 0, -2}});
 ///   f.potential(p, 6 + h);  f.velocity[2](p, j);  f.elevation(p, 6 + h);   // columns: modes, then headings
 
 #include <cfebi/bie/operators.hpp>
@@ -84,10 +85,9 @@ struct FieldOptions {
 
 /// φ0 and ∇φ0 of the unit-amplitude incident waves of `headings` at `points` (one column per
 /// heading), and η0 = (iω/g) φ0 on z = 0.
-inline FieldValues incident_field(double nu, const std::vector<double>& headings, const WaveConditions& water,
+inline FieldValues incident_field(const Frequency& f, const std::vector<double>& headings,
                                   const std::vector<mesh::Point3>& points)
 {
-  detail::check_water(water);
   FieldValues out;
   out.points = points;
   const int n = static_cast<int>(points.size()), m = static_cast<int>(headings.size());
@@ -96,9 +96,9 @@ inline FieldValues incident_field(double nu, const std::vector<double>& headings
   out.potential = Eigen::MatrixXcd::Zero(n, m);
   for (auto& v : out.velocity) v = Eigen::MatrixXcd::Zero(n, m);
   out.elevation = Eigen::MatrixXcd::Constant(n, m, std::numeric_limits<double>::quiet_NaN());
-  const std::complex<double> factor(0, std::sqrt(nu * water.gravity) / water.gravity);  // iω/g
+  const std::complex<double> factor(0, f.omega() / f.water().gravity);  // iω/g
   for (int h = 0; h < m; ++h) {
-    const IncidentWave wave(nu, headings[static_cast<std::size_t>(h)], water);
+    const IncidentWave wave(f, headings[static_cast<std::size_t>(h)]);
     for (int p = 0; p < n; ++p) {
       const auto& x = points[static_cast<std::size_t>(p)];
       CFEBI_REQUIRE(std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]),
@@ -168,13 +168,12 @@ class FluidField {
 
   /// The field of the result's potentials at `points`: columns modes then headings (FieldValues),
   /// elevation (iω/g) φ at the points with z = 0. g must be the solve's Green's function (its ν
-  /// and depth), water the solve's water (gravity and depth for the incident wave).
+  /// and depth: make_green(r.frequency)).
   template <class Green>
-  FieldValues evaluate(const FrequencyResult& r, const Green& g, const WaveConditions& water,
-                       const std::vector<mesh::Point3>& points, const FieldOptions& options = {}) const
+  FieldValues evaluate(const FrequencyResult& r, const Green& g, const std::vector<mesh::Point3>& points,
+                       const FieldOptions& options = {}) const
   {
-    detail::check_water(water);
-    detail::check_green(g, r.nu, water);
+    detail::check_green(g, r.frequency);
     CFEBI_REQUIRE(r.radiation_potential.rows() == mesh_.n_nodes() && r.diffraction_potential.rows() == mesh_.n_nodes(),
                   "the result has potentials on " << r.radiation_potential.rows() << " nodes, the mesh has "
                                                   << mesh_.n_nodes());
@@ -185,21 +184,18 @@ class FluidField {
                                                                   << surface_.n_flux()
                                                                   << " flux unknowns): solve with solve_frequency, or "
                                                                      "fill it with CoupledSystem::jump_flux");
-    CFEBI_REQUIRE(std::abs(std::sqrt(r.nu * water.gravity) - r.omega) <= 1e-12 * r.omega,
-                  "the water's gravity " << water.gravity << " is not the one of the solve (omega " << r.omega
-                                         << " at nu " << r.nu << ")");
     const int nm = r.n_modes(), nh = r.n_headings();
     Eigen::MatrixXcd phi(mesh_.n_nodes(), nm + nh), flux(surface_.n_flux(), nm + nh);
     phi << r.radiation_potential, r.diffraction_potential;
     flux << r.radiation_flux, r.diffraction_flux;
     FieldValues out = evaluate(phi, flux, g, points, options.velocity);
     if (options.total && nh > 0) {
-      const FieldValues inc = incident_field(r.nu, r.headings, water, points);
+      const FieldValues inc = incident_field(r.frequency, r.headings, points);
       out.potential.rightCols(nh) += inc.potential;
       if (options.velocity)
         for (std::size_t i = 0; i < 3; ++i) out.velocity[i].rightCols(nh) += inc.velocity[i];
     }
-    const Complex factor(0, r.omega / water.gravity);  // iω/g
+    const Complex factor(0, r.omega() / r.water().gravity);  // iω/g
     out.elevation = Eigen::MatrixXcd::Constant(out.n_points(), nm + nh, std::numeric_limits<double>::quiet_NaN());
     for (int p = 0; p < out.n_points(); ++p)
       if (out.points[static_cast<std::size_t>(p)][2] == 0) out.elevation.row(p) = factor * out.potential.row(p);

@@ -3,7 +3,7 @@
 /// Hydrostatics of floating bodies from their wetted faces in a Mesh: submerged volume V, centre
 /// of buoyancy B, waterplane area A_w and its moments, and the restoring matrix C.
 ///
-/// With n the body normal (out of the body, DESIGN §1; the element faces' normal points the
+/// With n the body normal (out of the body into the fluid; the element faces' normal points the
 /// other way, out of the fluid) and S_B the wetted faces, the divergence theorem over the
 /// submerged volume, closed by the waterplane W (z = 0, n = +e_z), gives
 ///
@@ -140,6 +140,26 @@ std::map<int, RawMoments> raw_moments(const mesh::Mesh<E>& m)
 
 }  // namespace detail
 
+/// The ids of the bodies that stand on the seabed: a body node on the level of a seabed face of
+/// the same box (their wetted faces do not close their volume; such bodies are held fixed).
+template <class E>
+std::vector<int> bodies_on_seabed(const mesh::Mesh<E>& m)
+{
+  const double tol = 1e-9 * mesh::mesh_length_scale(m);
+  std::map<int, double> seabed;
+  for (const auto& f : m.boundary_faces)
+    if (f.tag.kind == mesh::BoundaryKind::seabed) seabed[f.tag.body] = m.nodes[static_cast<std::size_t>(m.face_nodes(f)[0])][2];
+  std::set<int> out;
+  for (const auto& f : m.boundary_faces) {
+    if (f.tag.kind != mesh::BoundaryKind::body) continue;
+    const auto it = seabed.find(f.tag.body);
+    if (it == seabed.end()) continue;
+    for (int id : m.face_nodes(f))
+      if (!(m.nodes[static_cast<std::size_t>(id)][2] > it->second + tol)) out.insert(f.tag.body);
+  }
+  return {out.begin(), out.end()};
+}
+
 /// Hydrostatics of every body of the mesh (see the file comment), in increasing body id.
 /// `bodies` gives the mass properties of some bodies by id.
 template <class E>
@@ -148,23 +168,9 @@ std::vector<Hydrostatics> hydrostatics(const mesh::Mesh<E>& m, double density, d
 {
   CFEBI_REQUIRE(density > 0 && std::isfinite(density), "density " << density << " must be positive");
   CFEBI_REQUIRE(gravity > 0 && std::isfinite(gravity), "gravity " << gravity << " must be positive");
-  // bodies on the seabed: any body node on a seabed face's level of the same box
-  {
-    const double tol = 1e-9 * mesh::mesh_length_scale(m);
-    std::map<int, double> seabed;
-    for (const auto& f : m.boundary_faces)
-      if (f.tag.kind == mesh::BoundaryKind::seabed)
-        seabed[f.tag.body] = m.nodes[static_cast<std::size_t>(m.face_nodes(f)[0])][2];
-    for (const auto& f : m.boundary_faces) {
-      if (f.tag.kind != mesh::BoundaryKind::body) continue;
-      const auto it = seabed.find(f.tag.body);
-      if (it == seabed.end()) continue;
-      for (int id : m.face_nodes(f))
-        CFEBI_REQUIRE(m.nodes[static_cast<std::size_t>(id)][2] > it->second + tol,
-                      "body " << f.tag.body << " stands on the seabed: its wetted faces do not close its volume "
-                                              "(use element_volume and free_surface_area)");
-    }
-  }
+  for (int id : bodies_on_seabed(m))
+    CFEBI_REQUIRE(false, "body " << id << " stands on the seabed: its wetted faces do not close its volume "
+                                        "(use element_volume and free_surface_area)");
   for (const auto& [id, p] : bodies)
     CFEBI_REQUIRE(!p.mass || (*p.mass > 0 && std::isfinite(*p.mass)), "body " << id << ": mass " << *p.mass
                                                                              << " must be positive");

@@ -3,7 +3,7 @@
 /// Radiation problem of a rigid body: added mass A and radiation damping B of the six rigid
 /// modes (surge, sway, heave, roll, pitch, yaw), from the coupled FE/BIE system.
 ///
-/// Time dependence e^{−iωt} (DESIGN §1). A displacement ξ_j e^{−iωt} of mode j moves the wetted
+/// Time dependence e^{−iωt} (docs/theory.md "Radiation forces"). A displacement ξ_j e^{−iωt} of mode j moves the wetted
 /// surface with normal velocity −iω ξ_j n^B_j, n^B the unit body normal INTO the fluid and the
 /// generalised normal
 ///
@@ -34,6 +34,7 @@
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
+#include <cfebi/hydro/modes.hpp>
 #include <cfebi/mesh/mesh.hpp>
 
 #include <Eigen/Core>
@@ -44,28 +45,6 @@
 #include <string_view>
 
 namespace cfebi::hydro {
-
-/// Rigid-body modes in the order of the 6 × 6 matrices.
-enum class RigidMode : int { surge = 0, sway = 1, heave = 2, roll = 3, pitch = 4, yaw = 5 };
-
-constexpr std::string_view to_string(RigidMode m)
-{
-  constexpr std::array<std::string_view, 6> names{"surge", "sway", "heave", "roll", "pitch", "yaw"};
-  return names[static_cast<std::size_t>(m)];
-}
-
-/// The generalised body normal (n^B, (x − x_ref) × n^B) for the unit normal n^B into the fluid.
-inline std::array<double, 6> generalised_normal(const mesh::Point3& x, const mesh::Point3& n_body,
-                                                const mesh::Point3& reference)
-{
-  const double rx = x[0] - reference[0], ry = x[1] - reference[1], rz = x[2] - reference[2];
-  return {n_body[0],
-          n_body[1],
-          n_body[2],
-          ry * n_body[2] - rz * n_body[1],
-          rz * n_body[0] - rx * n_body[2],
-          rx * n_body[1] - ry * n_body[0]};
-}
 
 /// Q (n_nodes × 6): Q(a, j) = ∫_{S_B} n^B_j N_a dS over the faces of kind body, n^B into the
 /// fluid (the mesh's face normal out of V1, reversed). The unit-velocity radiation loads of the
