@@ -53,7 +53,8 @@ struct SemisubmersibleHull {
   double pontoon_height = 0.1;  ///< H_p
   double draft = 0.25;          ///< T: pontoon bottom at z = −T, its top at z = −(T − H_p)
   double column_radius = 0.07;  ///< r_c: radius, or half-width of a square column
-  std::vector<double> column_positions{-0.35, 0.35};  ///< p_i, column axes along the hull from its centre
+  /// p_i, the column axes along the hull from its centre
+  std::vector<double> column_positions{-0.35, 0.35};
   ColumnShape column_shape = ColumnShape::circular;
 
   /// A_c, the section of one column.
@@ -89,16 +90,18 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
 {
   using namespace detail;
   check_options(o);
-  const double L = hull.pontoon_length, B = hull.pontoon_beam, H = hull.pontoon_height, T = hull.draft;
+  const double L = hull.pontoon_length, B = hull.pontoon_beam, H = hull.pontoon_height,
+               T = hull.draft;
   const double r = hull.column_radius, s = 0.5 * B;
-  CFEBI_REQUIRE(L > 0 && B > 0 && H > 0, "pontoon length " << L << ", beam " << B << " and height " << H
-                                                             << " must be positive");
+  CFEBI_REQUIRE(L > 0 && B > 0 && H > 0, "pontoon length " << L << ", beam " << B << " and height "
+                                                           << H << " must be positive");
   CFEBI_REQUIRE(T > H && T < o.water_depth, "draft " << T << " must be in (pontoon height " << H
                                                      << ", water depth " << o.water_depth << ")");
   CFEBI_REQUIRE(!hull.column_positions.empty(), "a semisubmersible hull needs at least one column");
   const bool circular = hull.column_shape == ColumnShape::circular;
-  CFEBI_REQUIRE(r > 0 && (circular ? r < s : r <= s),
-                "column radius " << r << " must be in (0, pontoon beam/2 = " << s << (circular ? ")" : "]"));
+  CFEBI_REQUIRE(
+      r > 0 && (circular ? r < s : r <= s),
+      "column radius " << r << " must be in (0, pontoon beam/2 = " << s << (circular ? ")" : "]"));
   std::vector<double> cols = hull.column_positions;
   std::sort(cols.begin(), cols.end());
   const double tol = 1e-12 * std::max(L, B);
@@ -107,23 +110,28 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
                   "column at " << cols[i] << ": its cell (half-width pontoon beam/2 = " << s
                                << ") must lie on the pontoon, |position| <= " << 0.5 * L - s);
     if (i > 0)
-      CFEBI_REQUIRE(cols[i] - cols[i - 1] >= B - tol, "columns at " << cols[i - 1] << " and " << cols[i]
-                                                                    << " are closer than the pontoon beam " << B);
+      CFEBI_REQUIRE(cols[i] - cols[i - 1] >= B - tol,
+                    "columns at " << cols[i - 1] << " and " << cols[i]
+                                  << " are closer than the pontoon beam " << B);
   }
   const bool cut_x = o.domain == Domain::half_x || o.domain == Domain::quarter;
   const bool cut_y = o.domain == Domain::half_y || o.domain == Domain::quarter;
   if (cut_x)
     for (std::size_t i = 0; i < cols.size(); ++i)
       CFEBI_REQUIRE(std::abs(cols[i] + cols[cols.size() - 1 - i]) <= tol,
-                    "a domain cut at x = 0 needs column positions symmetric about 0 (" << cols[i] << " has no mirror)");
+                    "a domain cut at x = 0 needs column positions symmetric about 0 ("
+                        << cols[i] << " has no mirror)");
   const double quarter_turns = o.placement.yaw / (0.5 * pi);
   const long turns = std::lround(quarter_turns);
-  CFEBI_REQUIRE(std::abs(quarter_turns - static_cast<double>(turns)) < 1e-12,
-                "a semisubmersible hull's yaw must be a multiple of pi/2 (got " << o.placement.yaw << ")");
+  CFEBI_REQUIRE(
+      std::abs(quarter_turns - static_cast<double>(turns)) < 1e-12,
+      "a semisubmersible hull's yaw must be a multiple of pi/2 (got " << o.placement.yaw << ")");
   const bool along_x = turns % 2 == 0;
   const double auto_along = 0.5 * L + s, auto_across = B;
-  const double lx = o.box.half_length_x > 0 ? o.box.half_length_x : (along_x ? auto_along : auto_across);
-  const double ly = o.box.half_length_y > 0 ? o.box.half_length_y : (along_x ? auto_across : auto_along);
+  const double lx =
+      o.box.half_length_x > 0 ? o.box.half_length_x : (along_x ? auto_along : auto_across);
+  const double ly =
+      o.box.half_length_y > 0 ? o.box.half_length_y : (along_x ? auto_across : auto_along);
   const double lp = along_x ? lx : ly, lq = along_x ? ly : lx;
   const double depth = box_depth(o, T + s);
   CFEBI_REQUIRE(lp > 0.5 * L && lq > s && depth > T,
@@ -134,10 +142,14 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
   // plan breaks along p (with the segments that are halves of a column's cell) and along q
   std::vector<double> bp{-lp, -0.5 * L, 0.5 * L, lp};
   for (double c : cols) bp.insert(bp.end(), {c - s, c, c + s});
-  const bool zero_in_cell = std::any_of(cols.begin(), cols.end(), [&](double c) { return std::abs(c) > tol && std::abs(c) < s - tol; });
+  const bool zero_in_cell = std::any_of(cols.begin(), cols.end(), [&](double c) {
+    return std::abs(c) > tol && std::abs(c) < s - tol;
+  });
   if (!zero_in_cell) bp.push_back(0.0);
   std::sort(bp.begin(), bp.end());
-  bp.erase(std::unique(bp.begin(), bp.end(), [&](double a, double b) { return std::abs(a - b) <= tol; }), bp.end());
+  bp.erase(
+      std::unique(bp.begin(), bp.end(), [&](double a, double b) { return std::abs(a - b) <= tol; }),
+      bp.end());
   const std::vector<double> bq{-lq, -s, 0.0, s, lq};
   // which column's cell a plan cell [p0, p1] × [q0, q1] is a quadrant of (−1: none)
   auto column_of = [&](double p0, double p1, double q0, double q1) {
@@ -147,7 +159,8 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
     return -1;
   };
   auto count = [&](double p0, double p1, bool in_cell) { return in_cell ? m : cells(p1 - p0, h); };
-  auto outer = [&](double a0, double a1, double l) {  // grading away from the body, in +parameter order
+  // grading away from the body, in +parameter order
+  auto outer = [&](double a0, double a1, double l) {
     return a0 <= -l + tol ? 1.0 / o.radial_grading : a1 >= l - tol ? o.radial_grading : 1.0;
   };
 
@@ -164,10 +177,11 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
     double z0, z1;
     int n_z;
   };
-  const Slab below{-depth, -T, cells(depth - T, h)}, beside{-T, z_top, cells(H, h)}, above{z_top, 0.0, cells(-z_top, h)};
+  const Slab below{-depth, -T, cells(depth - T, h)}, beside{-T, z_top, cells(H, h)},
+      above{z_top, 0.0, cells(-z_top, h)};
   std::vector<Block> blocks;
-  auto cartesian = [&](double p0, double p1, double q0, double q1, int n_p, int n_q, double g_p, double g_q,
-                       const Slab& z) {
+  auto cartesian = [&](double p0, double p1, double q0, double q1, int n_p, int n_q, double g_p,
+                       double g_q, const Slab& z) {
     PlanQuad quad;
     quad.corners = {Point2{p0, q0}, Point2{p1, q0}, Point2{p1, q1}, Point2{p0, q1}};
     quad.n_u = n_p;
@@ -183,7 +197,8 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
       const double q0 = bq[j], q1 = bq[j + 1];
       if (cut_y && q0 < -tol) continue;
       const int col = column_of(p0, p1, q0, q1);
-      const bool on_pontoon = p0 >= -0.5 * L - tol && p1 <= 0.5 * L + tol && q0 >= -s - tol && q1 <= s + tol;
+      const bool on_pontoon =
+          p0 >= -0.5 * L - tol && p1 <= 0.5 * L + tol && q0 >= -s - tol && q1 <= s + tol;
       const int n_p = count(p0, p1, col >= 0), n_q = count(q0, q1, q0 >= -s - tol && q1 <= s + tol);
       const double g_p = outer(p0, p1, lp), g_q = outer(q0, q1, lq);
       cartesian(p0, p1, q0, q1, n_p, n_q, g_p, g_q, below);
@@ -194,7 +209,8 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
   // the O-grid rings around the columns, above the pontoon
   for (double c : cols) {
     if (cut_x && c < -tol) continue;
-    if (!circular && r >= s - tol) continue;  // a square column as wide as the pontoon fills its cell
+    if (!circular && r >= s - tol)
+      continue;  // a square column as wide as the pontoon fills its cell
     RingPlan plan;
     for (int k = 0; k <= 8; ++k) {
       const Point2 u = square_point(k);
@@ -216,7 +232,8 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
       // sector k covers [45k°, 45(k + 1)°]: keep it when it lies in the meshed domain
       const bool x_ok = !cut_x || c > tol || k == 6 || k == 7 || k == 0 || k == 1;
       const bool y_ok = !cut_y || k <= 3;
-      if (x_ok && y_ok) blocks.push_back(extrude(plan.ring(k), above.z0, above.z1, above.n_z, frame));
+      if (x_ok && y_ok)
+        blocks.push_back(extrude(plan.ring(k), above.z0, above.z1, above.n_z, frame));
     }
   }
 
