@@ -400,6 +400,27 @@ TEST_CASE("radial grading and a box on the seabed keep the hull valid and its vo
   CFEBI_CHECK_CLOSE(hydrostatics(s.mesh, rho, g)[0].volume, v, 1e-13, 0);
 }
 
+TEST_CASE("longer cells along the pontoon save nodes and change no hydrostatics",
+          "[mesh][property]")
+{
+  auto hull = test_hull();
+  ShapeOptions o;
+  o.domain = Domain::quarter;
+  const auto cubes = semisubmersible_hull<Hex20>(hull, o);
+  hull.axial_cell_ratio = 3.0;
+  const auto longer = semisubmersible_hull<Hex20>(hull, o);
+  CHECK_NOTHROW(check_mesh(longer.mesh));
+  CHECK(min_scaled_jacobian(longer.mesh) > 0.5);
+  // measured: 6047 → 4307 nodes (quarter, level 1); S_J 1240 → 922
+  CHECK(longer.mesh.n_nodes() < 0.75 * cubes.mesh.n_nodes());
+  const auto a = hydrostatics(cubes.mesh, rho, g)[0], b = hydrostatics(longer.mesh, rho, g)[0];
+  // the columns' cells are the same and the pontoon's faces are planes: round-off
+  CFEBI_CHECK_CLOSE(b.volume, a.volume, 1e-13, 0);
+  CFEBI_CHECK_CLOSE(b.waterplane_area, a.waterplane_area, 1e-13, 0);
+  CFEBI_CHECK_CLOSE(b.second_moment_xx, a.second_moment_xx, 1e-13, 0);
+  CHECK(waterplane_faces(longer.mesh) == waterplane_faces(cubes.mesh));
+}
+
 TEST_CASE("a hull turned a quarter turn lies along y", "[mesh][property]")
 {
   auto hull = test_hull(ColumnShape::square);
@@ -485,7 +506,11 @@ TEST_CASE("the hull generator refuses what it cannot mesh, with a message", "[me
   h.column_positions = {-0.35, 0.3};
   o.domain = Domain::half_x;
   CHECK_THROWS_WITH(semisubmersible_hull<Hex20>(h, o), Catch::Contains("symmetric about 0"));
+  h = test_hull();
+  h.axial_cell_ratio = 0.5;
   o = {};
+  CHECK_THROWS_WITH(semisubmersible_hull<Hex20>(h, o),
+                    Catch::Contains("axial cell ratio 0.5 must be at least 1"));
   o.placement.yaw = 0.2;
   CHECK_THROWS_WITH(semisubmersible_hull<Hex20>(test_hull(), o),
                     Catch::Contains("multiple of pi/2"));

@@ -25,7 +25,8 @@
 /// columns' cells must lie on the pontoon without overlapping (|p_i − p_j| ≥ B_p, |p_i| ≤
 /// (L_p − B_p)/2). The cell size is h = (B_p/2)/(2·level + 1), the barge's rule on the pontoon's
 /// beam: 2·level + 1 cells along each half side of a column's square, so 2·(2·level + 1) per
-/// quarter arc of a circular column, as for the other shapes; every other count follows from h.
+/// quarter arc of a circular column, as for the other shapes; every other count follows from h
+/// (along the pontoon outside the columns' cells: from axial_cell_ratio·h).
 
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
@@ -56,6 +57,10 @@ struct SemisubmersibleHull {
   /// p_i, the column axes along the hull from its centre
   std::vector<double> column_positions{-0.35, 0.35};
   ColumnShape column_shape = ColumnShape::circular;
+  /// Meshing, not geometry (≥ 1): the cells along the pontoon outside the columns' cells may be
+  /// this many times the level's cell size h long (1: h, as everywhere else). Fewer nodes along
+  /// a long pontoon; the waterplane and the columns' cells are unchanged.
+  double axial_cell_ratio = 1.0;
 
   /// A_c, the section of one column.
   double column_area() const
@@ -98,6 +103,8 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
   CFEBI_REQUIRE(T > H && T < o.water_depth, "draft " << T << " must be in (pontoon height " << H
                                                      << ", water depth " << o.water_depth << ")");
   CFEBI_REQUIRE(!hull.column_positions.empty(), "a semisubmersible hull needs at least one column");
+  CFEBI_REQUIRE(hull.axial_cell_ratio >= 1 && std::isfinite(hull.axial_cell_ratio),
+                "axial cell ratio " << hull.axial_cell_ratio << " must be at least 1");
   const bool circular = hull.column_shape == ColumnShape::circular;
   CFEBI_REQUIRE(
       r > 0 && (circular ? r < s : r <= s),
@@ -151,14 +158,21 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
       std::unique(bp.begin(), bp.end(), [&](double a, double b) { return std::abs(a - b) <= tol; }),
       bp.end());
   const std::vector<double> bq{-lq, -s, 0.0, s, lq};
-  // which column's cell a plan cell [p0, p1] × [q0, q1] is a quadrant of (−1: none)
-  auto column_of = [&](double p0, double p1, double q0, double q1) {
-    if (q0 < -s - tol || q1 > s + tol) return -1;
-    for (std::size_t i = 0; i < cols.size(); ++i)
-      if (p0 >= cols[i] - s - tol && p1 <= cols[i] + s + tol) return static_cast<int>(i);
-    return -1;
+  // a p segment that is half of a column's cell has m cells (its ring's sector); one along the
+  // pontoon outside the columns' cells cells(length, axial_cell_ratio·h); any other cells(length,
+  // h)
+  auto in_column_cell = [&](double p0, double p1) {
+    return std::any_of(cols.begin(), cols.end(),
+                       [&](double c) { return p0 >= c - s - tol && p1 <= c + s + tol; });
   };
-  auto count = [&](double p0, double p1, bool in_cell) { return in_cell ? m : cells(p1 - p0, h); };
+  auto n_along = [&](double p0, double p1) {
+    if (in_column_cell(p0, p1)) return m;
+    const bool on_pontoon = p0 >= -0.5 * L - tol && p1 <= 0.5 * L + tol;
+    return cells(p1 - p0, on_pontoon ? hull.axial_cell_ratio * h : h);
+  };
+  auto n_across = [&](double q0, double q1) {
+    return q0 >= -s - tol && q1 <= s + tol ? m : cells(q1 - q0, h);
+  };
   // grading away from the body, in +parameter order
   auto outer = [&](double a0, double a1, double l) {
     return a0 <= -l + tol ? 1.0 / o.radial_grading : a1 >= l - tol ? o.radial_grading : 1.0;
@@ -196,14 +210,14 @@ BodyMesh<E> semisubmersible_hull(const SemisubmersibleHull& hull, const ShapeOpt
     for (std::size_t j = 0; j + 1 < bq.size(); ++j) {
       const double q0 = bq[j], q1 = bq[j + 1];
       if (cut_y && q0 < -tol) continue;
-      const int col = column_of(p0, p1, q0, q1);
-      const bool on_pontoon =
-          p0 >= -0.5 * L - tol && p1 <= 0.5 * L + tol && q0 >= -s - tol && q1 <= s + tol;
-      const int n_p = count(p0, p1, col >= 0), n_q = count(q0, q1, q0 >= -s - tol && q1 <= s + tol);
+      const bool across_pontoon = q0 >= -s - tol && q1 <= s + tol;
+      const bool on_pontoon = across_pontoon && p0 >= -0.5 * L - tol && p1 <= 0.5 * L + tol;
+      const bool column_cell = across_pontoon && in_column_cell(p0, p1);
+      const int n_p = n_along(p0, p1), n_q = n_across(q0, q1);
       const double g_p = outer(p0, p1, lp), g_q = outer(q0, q1, lq);
       cartesian(p0, p1, q0, q1, n_p, n_q, g_p, g_q, below);
       if (!on_pontoon) cartesian(p0, p1, q0, q1, n_p, n_q, g_p, g_q, beside);
-      if (col < 0) cartesian(p0, p1, q0, q1, n_p, n_q, g_p, g_q, above);
+      if (!column_cell) cartesian(p0, p1, q0, q1, n_p, n_q, g_p, g_q, above);
     }
   }
   // the O-grid rings around the columns, above the pontoon
