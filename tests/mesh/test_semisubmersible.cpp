@@ -421,27 +421,33 @@ TEST_CASE("longer cells along the pontoon save nodes and change no hydrostatics"
   CHECK(waterplane_faces(longer.mesh) == waterplane_faces(cubes.mesh));
 }
 
-TEST_CASE("a hull turned a quarter turn lies along y", "[mesh][property]")
+TEST_CASE("a hull turned by quarter turns lies along x or y", "[mesh][property]")
 {
   auto hull = test_hull(ColumnShape::square);
   hull.column_positions = {-0.35, 0.0, 0.3};
+  const int turns = GENERATE(1, 2, -1);
+  INFO(turns << " quarter turns");
   ShapeOptions o;
-  o.placement = {1.0, 2.0, 0.5 * cfebi::pi, 5};
+  o.placement = {1.0, 2.0, 0.5 * cfebi::pi * turns, 5};
   const auto b = semisubmersible_hull<Hex20>(hull, o);
   CHECK_NOTHROW(check_mesh(b.mesh));
-  CHECK(b.box.y_max - b.box.y_min > b.box.x_max - b.box.x_min);
+  const bool along_y = turns % 2 != 0;
+  CHECK((b.box.y_max - b.box.y_min > b.box.x_max - b.box.x_min) == along_y);
+  const double c = turns == 2 ? -1.0 : 0.0, sn = turns == 1 ? 1.0 : turns == -1 ? -1.0 : 0.0;
   const Exact x = exact(hull);
   const auto h =
       hydrostatics(b.mesh, rho, g, {{5, {std::nullopt, std::nullopt, Point3{1.0, 2.0, 0.0}}}})[0];
   // square columns: exact, but the moments about (1, 2) are differences of moments about the
   // origin of size ~A (4.6e-2 here): round-off relative to those
   constexpr double tol = 1e-12;
-  CFEBI_CHECK_CLOSE(h.second_moment_yy, x.ipp, tol, tol * x.area);
-  CFEBI_CHECK_CLOSE(h.second_moment_xx, x.iqq, tol, tol * x.area);
-  CFEBI_CHECK_CLOSE(h.first_moment_y, x.first_p, tol, 0);
-  CFEBI_CHECK_CLOSE(h.centre_of_buoyancy[1], 2.0 + x.p_b, tol, 0);
-  CFEBI_CHECK_CLOSE(b.exact_centre_of_buoyancy[1], 2.0 + x.p_b, 1e-15, 0);
-  CHECK(std::abs(h.centre_of_buoyancy[0] - 1.0) <= 1e-13);
+  CFEBI_CHECK_CLOSE(along_y ? h.second_moment_yy : h.second_moment_xx, x.ipp, tol, tol * x.area);
+  CFEBI_CHECK_CLOSE(along_y ? h.second_moment_xx : h.second_moment_yy, x.iqq, tol, tol * x.area);
+  CFEBI_CHECK_CLOSE(h.first_moment_x, c * x.first_p, tol, tol * x.area);
+  CFEBI_CHECK_CLOSE(h.first_moment_y, sn * x.first_p, tol, tol * x.area);
+  CFEBI_CHECK_CLOSE(h.centre_of_buoyancy[0], 1.0 + c * x.p_b, tol, 0);
+  CFEBI_CHECK_CLOSE(h.centre_of_buoyancy[1], 2.0 + sn * x.p_b, tol, 0);
+  CFEBI_CHECK_CLOSE(b.exact_centre_of_buoyancy[0], 1.0 + c * x.p_b, 1e-15, 0);
+  CFEBI_CHECK_CLOSE(b.exact_centre_of_buoyancy[1], 2.0 + sn * x.p_b, 1e-15, 0);
 }
 
 TEST_CASE("van Oortmerssen's floating box and vertical cylinder combine, each in its own box",
