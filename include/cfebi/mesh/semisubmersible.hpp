@@ -27,6 +27,11 @@
 /// beam: 2·level + 1 cells along each half side of a column's square, so 2·(2·level + 1) per
 /// quarter arc of a circular column, as for the other shapes; every other count follows from h
 /// (along the pontoon outside the columns' cells: from axial_cell_ratio·h).
+///
+/// Measured accuracy (tests/mesh/test_semisubmersible.cpp, the default hull, Hex20 = Hex27):
+/// circular columns, relative errors at levels 1, 2, 3 of A_w 9.8e-6, 1.3e-6, 3.3e-7 (the
+/// truncated cylinder's, order 4), ∫q² dA twice that, V 1.8e-6, 2.4e-7, 6.2e-8 (the pontoon is
+/// exact); square columns exact to round-off (≤ 2.3e-13).
 
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
