@@ -16,3 +16,4 @@ set_tests_properties(coupled.failtest.composition_1 PROPERTIES
   PASS_REGULAR_EXPRESSION "VolumeRule must be a compile-time quadrature rule")
 set_tests_properties(coupled.failtest.composition_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "symmetry groups are not implemented yet")
+cfebi_add_test(test_study SOURCES test_study.cpp)
