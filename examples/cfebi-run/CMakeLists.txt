@@ -15,12 +15,18 @@ cfebi_add_example(cfebi-run SOURCES main.cpp LIBS nlohmann_json::nlohmann_json
 if(CFEBI_BUILD_TESTS)
   add_executable(cfebi-run-check tests/check_results.cpp)
   target_link_libraries(cfebi-run-check PRIVATE cfebi_dev nlohmann_json::nlohmann_json)
-  # Sample cases: run, then check results.json (keys, shapes; hemisphere: A33, B33 vs Hulme).
-  foreach(sample IN ITEMS hemisphere truncated_cylinder)
+  # Sample cases: run, then check results.json (keys, shapes; hemisphere: A33, B33 vs Hulme;
+  # modes: generalised, combined modes and a coupling between two hemispheres).
+  foreach(sample IN ITEMS hemisphere truncated_cylinder modes)
+    if(sample STREQUAL "modes")
+      set(case_file ${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/two_bodies_modes.json)
+    else()
+      set(case_file ${PROJECT_SOURCE_DIR}/examples/cases/${sample}.json)
+    endif()
     add_test(NAME cfebi-run.${sample}
              COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run>
                      -DCHECKER=$<TARGET_FILE:cfebi-run-check>
-                     -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/${sample}.json
+                     -DCASE=${case_file}
                      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${sample} -DSAMPLE=${sample}
                      -DDATA=${PROJECT_SOURCE_DIR}/tests/data
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_sample.cmake)

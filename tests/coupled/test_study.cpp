@@ -38,27 +38,28 @@ std::vector<double> equally_spaced(int n)
 double max_abs(const Eigen::MatrixXd& m) { return m.cwiseAbs().maxCoeff(); }
 }  // namespace
 
-TEST_CASE("Two barges: bending orders 0 and 1 are heave and -(2/L) pitch, a combined mode is the combination, "
+TEST_CASE("Two hemispheres: bending orders 0 and 1 are heave and -(2/L) pitch, a combined mode is the combination, "
           "and the group satisfies reciprocity, Haskind and the energy relation",
           "[coupled][hydro][property]")
 {
-  // Two 3 x 1 x 0.4 barges side by side (centres y = ±1.6), deep water, ρ = g = 1, ν = 1.
+  // Two unit hemispheres at (0, ±1.6), each in a box of half-size 1.25, deep water, ρ = g = 1,
+  // ν = 1; bending modes of body 0 with L = 2a.
   mesh::ShapeOptions o;
   o.level = 1;
-  o.box = {2.0, 1.0, 0.9};
+  o.box = {1.25, 1.25, 1.25};
   std::vector<mesh::BodyMesh<Hex20>> parts;
   o.placement = {0.0, -1.6, 0.0, 0};
-  parts.push_back(mesh::barge<Hex20>(3.0, 1.0, 0.4, o));
+  parts.push_back(mesh::hemisphere<Hex20>(1.0, o));
   o.placement = {0.0, 1.6, 0.0, 1};
-  parts.push_back(mesh::barge<Hex20>(3.0, 1.0, 0.4, o));
+  parts.push_back(mesh::hemisphere<Hex20>(1.0, o));
   const auto m = mesh::combine(parts);
   const hydro::WaveConditions water{1.0, 1.0, inf};
   const auto f = hydro::Frequency::from_nu(1.0, water);
   const auto g = hydro::make_green<green::InfiniteDepthGreen>(f);
   const hydro::CoupledSystem<Hex20> system(m, bie::singular_model(g));
   hydro::ModeSet modes({{0.0, -1.6, 0.0}, {0.0, 1.6, 0.0}});
-  modes.add_generalised(0, "bend0", hydro::vertical_bending(0, 3.0, {0.0, -1.6, 0.0}, 0.0));
-  modes.add_generalised(0, "bend1", hydro::vertical_bending(1, 3.0, {0.0, -1.6, 0.0}, 0.0));
+  modes.add_generalised(0, "bend0", hydro::vertical_bending(0, 2.0, {0.0, -1.6, 0.0}, 0.0));
+  modes.add_generalised(0, "bend1", hydro::vertical_bending(1, 2.0, {0.0, -1.6, 0.0}, 0.0));
   modes.add_combined("split", {{"body0:sway", 1.0}, {"body1:sway", -1.0}});
   const auto headings = equally_spaced(36);
   const hydro::FrequencyResult r = hydro::solve_frequency(system, g, f, headings, modes);
@@ -67,7 +68,7 @@ TEST_CASE("Two barges: bending orders 0 and 1 are heave and -(2/L) pitch, a comb
   REQUIRE(r.modes[14] == "combined:split");
 
   const double sa = max_abs(r.added_mass), sb = max_abs(r.damping), sx = r.excitation.cwiseAbs().maxCoeff();
-  const double s = -2.0 / 3.0;
+  const double s = -2.0 / 2.0;
   double bend = 0, combined = 0;
   // rows and columns of bend0 = heave of body 0, bend1 = s × pitch of body 0 (same solve, other
   // right-hand sides: equal to the solver's round-off)

@@ -144,6 +144,35 @@ int main(int argc, char** argv)
                       k % 2 ? " omega" : "", got[k], ref[k], e, tol);
         check(e <= tol, line);
       }
+    } else if (a == "--combination" && i + 5 < argc) {
+      // mode m = ca (mode p) + cb (mode q) in A, B (rows and columns), X, X_Haskind and the motions
+      const std::size_t m = std::stoul(argv[i + 1]), p = std::stoul(argv[i + 2]), q = std::stoul(argv[i + 3]);
+      const double ca = std::atof(argv[i + 4]), cb = std::atof(argv[i + 5]);
+      i += 5;
+      double worst = 0;
+      for (const char* k : {"added_mass", "damping"})
+        for (std::size_t f = 0; f < nf; ++f) {
+          double scale = 0;
+          for (std::size_t u = 0; u < nm; ++u)
+            for (std::size_t v = 0; v < nm; ++v) scale = std::max(scale, std::abs(r[k][f][u][v].get<double>()));
+          for (std::size_t j = 0; j < nm; ++j) {
+            if (j == m) continue;
+            worst = std::max(worst, std::abs(r[k][f][m][j].get<double>() - ca * r[k][f][p][j].get<double>() -
+                                             cb * r[k][f][q][j].get<double>()) / scale);
+          }
+        }
+      for (const auto& [re, im] : {std::pair{"excitation_re", "excitation_im"}, std::pair{"excitation_haskind_re", "excitation_haskind_im"},
+                                   std::pair{"motions_re", "motions_im"}})
+        for (std::size_t f = 0; f < nf; ++f)
+          for (std::size_t h = 0; h < nh; ++h) {
+            double scale = 0;
+            for (std::size_t u = 0; u < nm; ++u) scale = std::max(scale, std::abs(x(re, im, f, h, u)));
+            worst = std::max(worst, std::abs(x(re, im, f, h, m) - ca * x(re, im, f, h, p) - cb * x(re, im, f, h, q)) / scale);
+          }
+      char line[200];
+      std::snprintf(line, sizeof line, "mode %zu = %g (mode %zu) + %g (mode %zu): largest difference %.2e of the largest entry",
+                    m, ca, p, cb, q, worst);
+      check(worst < 1e-9, line);
     } else if (a == "--symmetric" && i + 1 < argc) {
       const double tol = std::atof(argv[++i]);
       for (const char* k : {"added_mass", "damping"})

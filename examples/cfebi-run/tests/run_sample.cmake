@@ -1,5 +1,5 @@
 # Runs cfebi-run on a sample case and checks its results.json with check_results.
-# -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DDATA=tests/data -DSAMPLE=hemisphere|truncated_cylinder
+# -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DDATA=tests/data -DSAMPLE=hemisphere|truncated_cylinder|modes
 # The hemisphere is run with --pressures (pressures.csv is checked to integrate to X and
 # ω²A + iωB); the truncated cylinder without it (no pressures.csv must be written).
 file(REMOVE_RECURSE "${OUT}")
@@ -26,6 +26,11 @@ if(SAMPLE STREQUAL "hemisphere")
            --hemisphere 1.0 0.01 1.0 0.4284 0.2484 0.5740 0.3535
            --symmetric 1e-3 --haskind 0.01 --axisymmetric 1e-3 --energy 0.01
            --pressures ${OUT}/pressures.csv 1e-10)
+elseif(SAMPLE STREQUAL "modes")
+  # two hemispheres, a bending mode (order 2) of body 0, the split mode body0:sway - body1:sway
+  # (mode 13), a spring between the bodies' sways
+  set(args --frequencies 1 --headings 2 --bodies 2 --modes 14 --symmetric 1e-3 --haskind 0.01
+           --combination 13 1 7 1 -1)
 else()
   if(EXISTS "${OUT}/pressures.csv")
     message(FATAL_ERROR "cfebi-run wrote ${OUT}/pressures.csv without --pressures")
