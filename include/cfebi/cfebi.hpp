@@ -9,6 +9,7 @@
 #include <cfebi/element.hpp>
 #include <cfebi/quadrature.hpp>
 #include <cfebi/mesh.hpp>
+#include <cfebi/symmetry.hpp>
 #include <cfebi/hydro.hpp>
 #include <cfebi/io.hpp>
 #include <cfebi/fem.hpp>
