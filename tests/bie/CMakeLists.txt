@@ -1,1 +1,1 @@
-cfebi_add_test(test_bie SOURCES test_irregular_frequencies.cpp test_operators.cpp test_dtn_wave.cpp test_green_models.cpp test_coupling_sign.cpp test_surface_errors.cpp)
+cfebi_add_test(test_bie SOURCES test_irregular_frequencies.cpp test_operators.cpp test_dtn_wave.cpp test_green_models.cpp test_coupling_sign.cpp test_surface_errors.cpp test_symmetrized.cpp)

@@ -114,7 +114,9 @@ void subdivide(const element::NodeCoordinates<F, 3>& x, const std::vector<Point3
                std::array<double, 2> lo, std::array<double, 2> hi, int depth,
                std::vector<quadrature::SurfaceQuadraturePoint<F>>& out, int element_index)
 {
-  constexpr double ratio = 0.75;
+  // ratio × (1 + 1e-9): distances equal up to rounding (the mirror images of a pair, repeated
+  // pairs of a structured mesh) take the same branch, so mirror-image pairs get mirror-image rules.
+  constexpr double ratio = 0.75 * (1 + 1e-9);
   constexpr int max_depth = 12;
   std::array<Point3, 4> corner{};
   for (int c = 0; c < 4; ++c)
@@ -149,8 +151,8 @@ void subdivide(const element::NodeCoordinates<F, 3>& x, const std::vector<Point3
     }
 }
 
-/// Whether point p is node `a` of element e's connectivity or e's host point; returns the
-/// reference point of p on e if p lies on e.
+/// Whether collocation point i lies on element e (its host, an element sharing its node, or the
+/// element across the host edge it lies on); returns the reference point of p on e if so.
 template <class F>
 bool point_on_element(const BoundarySurface<F>& s, int i, int e, std::array<double, 2>& reference)
 {
@@ -164,12 +166,40 @@ bool point_on_element(const BoundarySurface<F>& s, int i, int e, std::array<doub
   int node = -1;
   for (int a = 0; a < F::n_nodes; ++a)
     if (F::reference_nodes[a] == c.reference) node = host[a];
-  if (node < 0) return false;
-  for (int a = 0; a < F::n_nodes; ++a)
-    if (s.elements[e][a] == node) {
-      reference = F::reference_nodes[a];
-      return true;
+  if (node >= 0) {
+    for (int a = 0; a < F::n_nodes; ++a)
+      if (s.elements[e][a] == node) {
+        reference = F::reference_nodes[a];
+        return true;
+      }
+    return false;
+  }
+  // A collocation point inside an edge of its host (a mirror completion's point on a mirror,
+  // bie/symmetrized.hpp; never on a surface numbered by number_flux_unknowns alone) lies on the
+  // element across that edge too: the one holding both end vertices, at the same edge parameter.
+  for (int k = 0; k < 2; ++k) {
+    if (std::abs(c.reference[k]) != 1.0) continue;
+    const double t = c.reference[1 - k];  // parameter along the host's edge, vertex v0 (−1) to v1 (+1)
+    std::array<double, 2> r0{}, r1{};
+    r0[k] = r1[k] = c.reference[k];
+    r0[1 - k] = -1.0;
+    r1[1 - k] = 1.0;
+    int v0 = -1, v1 = -1;
+    for (int a = 0; a < F::n_nodes; ++a) {
+      if (F::reference_nodes[a] == r0) v0 = host[a];
+      if (F::reference_nodes[a] == r1) v1 = host[a];
     }
+    int a0 = -1, a1 = -1;
+    for (int a = 0; a < F::n_nodes; ++a) {
+      if (s.elements[e][a] == v0) a0 = a;
+      if (s.elements[e][a] == v1) a1 = a;
+    }
+    if (v0 < 0 || v1 < 0 || a0 < 0 || a1 < 0) continue;
+    const auto& p0 = F::reference_nodes[a0];
+    const auto& p1 = F::reference_nodes[a1];
+    reference = {0.5 * (p0[0] + p1[0]) + 0.5 * t * (p1[0] - p0[0]), 0.5 * (p0[1] + p1[1]) + 0.5 * t * (p1[1] - p0[1])};
+    return true;
+  }
   return false;
 }
 
@@ -230,11 +260,31 @@ void smooth_quadrature(const BoundarySurface<F>& s, StaticOperators<F>& op)
   op.shape_weight_flux.setFromTriplets(flux_entries.begin(), flux_entries.end());
 }
 
+/// Where a row of the operators is evaluated: its collocation point (on_surface: p lies on the
+/// surface, at the collocation point's element and reference point), or another point p (an image
+/// of the collocation point, bie/symmetrized.hpp), which is then treated as off the surface —
+/// near-singular pairs subdivided, no Duffy rule. skip: the row is not needed.
+struct RowPoint {
+  Point3 x{};
+  bool on_surface = true;
+  bool skip = false;
+};
+
+/// The default: every row at its collocation point.
+struct AtCollocationPoints {
+  template <class F>
+  RowPoint operator()(const BoundarySurface<F>& s, int i) const
+  {
+    return {s.collocation[static_cast<std::size_t>(i)].x, true, false};
+  }
+};
+
 /// The integrals of the singular terms, collocation point after collocation point: calls
 /// row(i, u_rankine, u_log, v_rankine, v_log) with the dense rows i of U_rankine, U_log
-/// (length n_potential) and V_rankine, V_log (length n_flux) of StaticOperators.
-template <class F, class Row>
-void singular_rows(const BoundarySurface<F>& s, const SingularModel& model, Row&& row)
+/// (length n_potential) and V_rankine, V_log (length n_flux) of StaticOperators. `point_of(s, i)`
+/// says where row i is evaluated (RowPoint; skipped rows are not handed to `row`).
+template <class F, class Row, class PointOf = AtCollocationPoints>
+void singular_rows(const BoundarySurface<F>& s, const SingularModel& model, Row&& row, PointOf point_of = {})
 {
   const int nq = s.n_flux(), np = s.n_potential();
   // Singular terms: per collocation point and element. Elements far from p and from its
@@ -261,7 +311,9 @@ void singular_rows(const BoundarySurface<F>& s, const SingularModel& model, Row&
     u_log.setZero();
     v_rankine.setZero();
     v_log.setZero();
-    const Point3 p = s.collocation[i].x;
+    const RowPoint where = point_of(s, i);
+    if (where.skip) continue;
+    const Point3 p = where.x;
     std::vector<Point3> image_sources;
     if (model.free_surface_image || model.logarithm) image_sources.push_back({p[0], p[1], -p[2]});
     if (std::isfinite(model.seabed_depth)) image_sources.push_back({p[0], p[1], -2 * model.seabed_depth - p[2]});
@@ -287,14 +339,14 @@ void singular_rows(const BoundarySurface<F>& s, const SingularModel& model, Row&
         const Point3 d{centre[e][0] - src[0], centre[e][1] - src[1], centre[e][2] - src[2]};
         distance = std::min(distance, std::sqrt(dot3(d, d)));
       }
-      if (diameter[e] <= 0.75 * distance) {
+      if (diameter[e] <= 0.75 * (1 + 1e-9) * distance) {  // the criterion of `subdivide`, ties included
         accumulate(far_points[e], true, true);
         continue;
       }
       const auto x = s.element_nodes(e);
       std::array<double, 2> ref{};
       std::vector<quadrature::SurfaceQuadraturePoint<F>> pts;
-      if (point_on_element(s, i, e, ref)) {
+      if (where.on_surface && point_on_element(s, i, e, ref)) {
         // 1/r by Duffy at p; its normal derivative vanishes on the planar element itself.
         accumulate(quadrature::singular_surface_points<F, 8, 12>(x, ref, e), true, false);
         if (!image_sources.empty()) {
@@ -394,10 +446,11 @@ namespace detail {
 /// The smooth remainder G − S at one frequency, a block of collocation points i0 … i0 + nb − 1
 /// at a time: calls block(i0, nb, v, u) with v (n_flux × 2nb) and u (n_potential × 2nb) holding
 /// ∫ (G − S)(p_i, q) M_j dS and ∫ N_j ∂(G − S)(p_i, q)/∂n_q dS, real and imaginary parts of
-/// point i0 + b in columns 2b and 2b + 1 (see frequency_operators).
-template <class F, class Green, class Block>
+/// point i0 + b in columns 2b and 2b + 1 (see frequency_operators). `point_of(s, i).x` is where
+/// row i is evaluated (its collocation point by default; the remainder is smooth everywhere).
+template <class F, class Green, class Block, class PointOf = AtCollocationPoints>
 void smooth_blocks(const BoundarySurface<F>& s, const StaticOperators<F>& op, const Green& g,
-                   double log_coefficient, Block&& block)
+                   double log_coefficient, Block&& block, PointOf point_of = {})
 {
   const int nq = s.n_flux(), ng = op.n_gauss();
   using Rows = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -409,7 +462,7 @@ void smooth_blocks(const BoundarySurface<F>& s, const StaticOperators<F>& op, co
   for (int i0 = 0; i0 < nq; i0 += block_rows) {
     const int nb = std::min(block_rows, nq - i0);
     for (int b = 0; b < nb; ++b) {
-      const Point3 p = s.collocation[i0 + b].x;
+      const Point3 p = point_of(s, i0 + b).x;
       for (int k = 0; k < ng; ++k) {
         const double dx = p[0] - op.gauss_x[k], dy = p[1] - op.gauss_y[k];
         R[k] = std::sqrt(dx * dx + dy * dy);

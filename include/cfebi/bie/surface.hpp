@@ -9,6 +9,11 @@
 /// points of flux unknowns on the rim of a box face (box edges, the waterline z = 0, the seabed)
 /// are moved into the face to the reference coordinate ±collocation_shift of an adjacent element,
 /// so that every collocation point lies strictly inside a planar face: c(p) = 2π everywhere.
+///
+/// A fundamental surface of a symmetric problem (docs/theory.md, "Symmetry") ends on the mirror
+/// planes x = 0 and/or y = 0 (SymmetryPlanes), which are not rims: the full box face goes on
+/// beyond them. Its nodes on a mirror keep their collocation points on the mirror (moved, if on
+/// a rim, only along the mirror), so that the mirror completion has a mirror-symmetric set.
 
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/core/error.hpp>
@@ -62,6 +67,12 @@ inline void check_boxes(const std::vector<Box>& boxes)
     }
   }
 }
+
+/// The mirror planes x = 0 (x) and y = 0 (y) on which a fundamental surface ends.
+struct SymmetryPlanes {
+  bool x = false;
+  bool y = false;
+};
 
 /// One collocation point: where it is, on which element and at which reference point.
 struct CollocationPoint {
@@ -118,9 +129,11 @@ class PointIndex {
 
 /// Numbers the flux unknowns of a surface whose elements and faces are set: one unknown per
 /// (box, box face, surface node); collocation at the node, or moved into an adjacent element
-/// when the node lies on the rim of its box face.
+/// when the node lies on the rim of its box face. A node on one of `planes` counts the mirror
+/// images of its elements too (that plane is no rim), and if it is on a rim its collocation point
+/// moves only in the reference directions that stay on the plane.
 template <class F>
-void number_flux_unknowns(BoundarySurface<F>& s, double collocation_shift)
+void number_flux_unknowns(BoundarySurface<F>& s, double collocation_shift, const SymmetryPlanes& planes = {})
 {
   CFEBI_REQUIRE(collocation_shift > 0 && collocation_shift < 1,
                 "collocation shift " << collocation_shift << " must lie in (0, 1)");
@@ -147,11 +160,31 @@ void number_flux_unknowns(BoundarySurface<F>& s, double collocation_shift)
       const bool mid_edge = !vertex && (std::abs(xi[0]) == 1 || std::abs(xi[1]) == 1);
       const int interior_count = vertex ? 4 : mid_edge ? 2 : 1;
       CollocationPoint c{s.nodes[s.elements[e][a]], e, xi};
-      if (touches[key] < interior_count) {
-        // On the rim: move towards the centre of element e, in every coordinate at ±1.
-        for (int i = 0; i < 2; ++i)
-          if (std::abs(xi[i]) == 1) c.reference[i] = xi[i] * (1 - collocation_shift);
+      // On a mirror plane (to round-off relative to the element's size)?
+      double extent = 0;
+      for (const auto& y : x)
+        for (int i = 0; i < 3; ++i) extent = std::max(extent, std::abs(y[i] - x[0][i]));
+      const std::array<bool, 2> on_plane{planes.x && std::abs(c.x[0]) <= 1e-9 * extent,
+                                         planes.y && std::abs(c.x[1]) <= 1e-9 * extent};
+      const int mirrored = (on_plane[0] ? 2 : 1) * (on_plane[1] ? 2 : 1);
+      if (touches[key] * mirrored < interior_count) {
+        // On the rim: move towards the centre of element e, in every coordinate at ±1 — except,
+        // on a mirror, the directions that leave the mirror.
+        for (int i = 0; i < 2; ++i) {
+          if (std::abs(xi[i]) != 1) continue;
+          auto inward = xi;
+          inward[i] = 0;
+          const Point3 y = element::map<F, 3>(x, inward);
+          const Point3 t{y[0] - c.x[0], y[1] - c.x[1], y[2] - c.x[2]};
+          const double length = std::sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+          const bool leaves_mirror = (on_plane[0] && std::abs(t[0]) > 0.5 * length) ||
+                                     (on_plane[1] && std::abs(t[1]) > 0.5 * length);
+          if (!leaves_mirror) c.reference[i] = xi[i] * (1 - collocation_shift);
+        }
         c.x = element::map<F, 3>(x, c.reference);
+        // keep a point on a mirror exactly on it
+        for (int k = 0; k < 2; ++k)
+          if (on_plane[k]) c.x[k] = 0.0;
       }
       s.collocation.push_back(c);
     }
@@ -164,6 +197,9 @@ struct BoxSurfaceOptions {
   double collocation_shift = 1.0 / 3.0;  ///< rim collocation points move to ±(1 − shift)
   int box_id = 0;
   bool closed = false;  ///< also mesh the top face z = 0 (for full-space tests only)
+  /// Mesh only the part x ≥ 0 (fundamental.x) and/or y ≥ 0 (fundamental.y) of a box centred on
+  /// that plane: the fundamental surface of a symmetric problem; faces on a plane are left out.
+  SymmetryPlanes fundamental{};
 };
 
 /// The submerged faces of a box (sides, and the bottom unless the box stands on the seabed)
@@ -175,15 +211,23 @@ BoundarySurface<F> box_surface(const Box& box, double element_size,
   detail::check_box(box, "box_surface");
   CFEBI_REQUIRE(std::isfinite(element_size) && element_size > 0,
                 "element size " << element_size << " must be positive");
+  CFEBI_REQUIRE(!options.fundamental.x || box.center_x == 0,
+                "box_surface: a fundamental surface cut at x = 0 needs the box centred on x = 0 (centre x = " << box.center_x << ")");
+  CFEBI_REQUIRE(!options.fundamental.y || box.center_y == 0,
+                "box_surface: a fundamental surface cut at y = 0 needs the box centred on y = 0 (centre y = " << box.center_y << ")");
   BoundarySurface<F> s;
-  const double lo[3] = {box.center_x - box.half_x, box.center_y - box.half_y, -box.depth};
+  const double lo[3] = {options.fundamental.x ? 0.0 : box.center_x - box.half_x,
+                        options.fundamental.y ? 0.0 : box.center_y - box.half_y, -box.depth};
   const double hi[3] = {box.center_x + box.half_x, box.center_y + box.half_y, 0.0};
   detail::PointIndex index(1e-9 * element_size);
   auto count = [&](int axis) {
     return std::max(1, static_cast<int>(std::ceil((hi[axis] - lo[axis]) / element_size - 1e-9)));
   };
-  std::vector<mesh::BoxFace> faces{mesh::BoxFace::x_min, mesh::BoxFace::x_max,
-                                   mesh::BoxFace::y_min, mesh::BoxFace::y_max};
+  std::vector<mesh::BoxFace> faces;
+  if (!options.fundamental.x) faces.push_back(mesh::BoxFace::x_min);
+  faces.push_back(mesh::BoxFace::x_max);
+  if (!options.fundamental.y) faces.push_back(mesh::BoxFace::y_min);
+  faces.push_back(mesh::BoxFace::y_max);
   if (!box.to_seabed) faces.push_back(mesh::BoxFace::bottom);
   if (options.closed) faces.push_back(mesh::BoxFace::none);  // the top, z = 0
   for (auto face : faces) {
@@ -209,7 +253,7 @@ BoundarySurface<F> box_surface(const Box& box, double element_size,
       }
   }
   s.mesh_node.assign(s.nodes.size(), -1);
-  detail::number_flux_unknowns(s, options.collocation_shift);
+  detail::number_flux_unknowns(s, options.collocation_shift, options.fundamental);
   return s;
 }
 
@@ -246,7 +290,8 @@ void check_planar_axis_aligned(const BoundarySurface<F>& s)
 
 /// The union of the surfaces of several boxes (their nodes are distinct: boxes are disjoint).
 template <class F>
-BoundarySurface<F> merge(const std::vector<BoundarySurface<F>>& parts, double collocation_shift = 1.0 / 3.0)
+BoundarySurface<F> merge(const std::vector<BoundarySurface<F>>& parts, double collocation_shift = 1.0 / 3.0,
+                         const SymmetryPlanes& planes = {})
 {
   BoundarySurface<F> s;
   for (const auto& p : parts) {
@@ -260,20 +305,25 @@ BoundarySurface<F> merge(const std::vector<BoundarySurface<F>>& parts, double co
     s.element_box.insert(s.element_box.end(), p.element_box.begin(), p.element_box.end());
     s.element_face.insert(s.element_face.end(), p.element_face.begin(), p.element_face.end());
   }
-  detail::number_flux_unknowns(s, collocation_shift);
+  detail::number_flux_unknowns(s, collocation_shift, planes);
   return s;
 }
 
 /// The S_J surface of a finite-element mesh: every boundary face tagged box_face, with the
-/// potential unknowns at the mesh's nodes (mesh_node maps them back).
+/// potential unknowns at the mesh's nodes (mesh_node maps them back). A half or quarter mesh (faces
+/// tagged symmetry_x / symmetry_y) gives the fundamental surface, with those planes as
+/// SymmetryPlanes (faces on them are not box faces, hence not part of S_J).
 template <class E>
 BoundarySurface<typename E::FaceElement> extract_surface(const mesh::Mesh<E>& m,
                                                          double collocation_shift = 1.0 / 3.0)
 {
   using F = typename E::FaceElement;
   BoundarySurface<F> s;
+  SymmetryPlanes planes;
   std::map<int, int> surface_node;  // mesh node → surface node
   for (const auto& bf : m.boundary_faces) {
+    planes.x = planes.x || bf.tag.kind == mesh::BoundaryKind::symmetry_x;
+    planes.y = planes.y || bf.tag.kind == mesh::BoundaryKind::symmetry_y;
     if (bf.tag.kind != mesh::BoundaryKind::box_face) continue;
     CFEBI_REQUIRE(bf.tag.box_face != mesh::BoxFace::none,
                   "boundary face " << bf.local_face << " of element " << bf.element
@@ -294,7 +344,7 @@ BoundarySurface<typename E::FaceElement> extract_surface(const mesh::Mesh<E>& m,
   }
   CFEBI_REQUIRE(!s.elements.empty(), "the mesh has no face tagged box_face");
   check_planar_axis_aligned(s);
-  detail::number_flux_unknowns(s, collocation_shift);
+  detail::number_flux_unknowns(s, collocation_shift, planes);
   return s;
 }
 
