@@ -5,7 +5,9 @@
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/operators.hpp>
 #include <cfebi/bie/verification.hpp>
+#include <cfebi/element/hex20.hpp>
 #include <cfebi/element/quad8.hpp>
+#include <cfebi/mesh/shapes.hpp>
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/symmetry.hpp>
@@ -191,6 +193,38 @@ TEST_CASE("Fundamental box surfaces: mirror nodes keep their collocation points 
   CHECK(op.W.sum() == Approx(2 * (1.5 * 0.5) + 2 * (1.0 * 0.5) + 1.0 * 1.5).epsilon(1e-13));
   CHECK(full_quarter.flux[0][7] == 7);
   CHECK(full_quarter.potential[3].size() == static_cast<std::size_t>(quarter.n_potential()));
+}
+
+TEST_CASE("The S_J surface of a half or quarter mesh is a fundamental surface whose completion is the full mesh's",
+          "[bie][property]")
+{
+  mesh::ShapeOptions o;
+  o.level = 1;
+  const auto whole = bie::extract_surface(mesh::barge<element::Hex20>(1.0, 0.6, 0.2, o).mesh);
+  auto check = [&](const auto& fundamental, const auto& completion, bool cut_y) {
+    for (int e = 0; e < fundamental.n_elements(); ++e)
+      for (int a = 0; a < Quad8::n_nodes; ++a) {
+        const auto& node = fundamental.nodes[fundamental.elements[e][a]];
+        const auto& c = fundamental.collocation[fundamental.element_flux[e][a]];
+        if (node[0] == 0.0) CHECK(c.x[0] == 0.0);
+        if (cut_y && node[1] == 0.0) CHECK(c.x[1] == 0.0);
+      }
+    CHECK(completion.surface.n_elements() == whole.n_elements());
+    CHECK(completion.surface.n_potential() == whole.n_potential());
+    CHECK(completion.surface.n_flux() == whole.n_flux());
+    // every full mesh node is a node of the completion
+    for (const auto& p : whole.nodes) {
+      int found = 0;
+      for (const auto& q : completion.surface.nodes) found += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-12;
+      CHECK(found == 1);
+    }
+  };
+  o.domain = mesh::Domain::half_x;
+  const auto half = bie::extract_surface(mesh::barge<element::Hex20>(1.0, 0.6, 0.2, o).mesh);
+  check(half, bie::mirror_completion<symmetry::ReflectionX>(half), false);
+  o.domain = mesh::Domain::quarter;
+  const auto quarter = bie::extract_surface(mesh::barge<element::Hex20>(1.0, 0.6, 0.2, o).mesh);
+  check(quarter, bie::mirror_completion<symmetry::TwoPlanes>(quarter), true);
 }
 
 TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of their type, deep and finite depth, one and two planes",
