@@ -140,6 +140,37 @@ TEMPLATE_TEST_CASE("Projections onto the irreps are idempotent, of their type, m
   }
 }
 
+TEMPLATE_TEST_CASE("Incident-wave normal derivatives split into irreps of their type that sum back to the data",
+                   "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
+                   symmetry::TwoPlanes)
+{
+  using G = TestType;
+  using C = std::complex<double>;
+  // ∇φ0 of a deep-water incident wave e^{kz} e^{ik(x cos β + y sin β)} at a heading with no symmetry
+  const double k = 1.3, beta = 0.4;
+  auto gradient = [&](const Point3& x) {
+    const C phase = std::exp(C(k * x[2], k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
+    return std::array<C, 3>{C(0, k * std::cos(beta)) * phase, C(0, k * std::sin(beta)) * phase, k * phase};
+  };
+  std::mt19937 rng(13);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Point3 x{u(rng), u(rng), -std::abs(u(rng))};
+    const Point3 n = random_unit(rng);
+    const auto d = gradient(x);
+    const C data = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+    C sum{};
+    for (int chi = 0; chi < G::order; ++chi) {
+      const C part = symmetry::project_normal_derivative<G>(chi, gradient, x, n);
+      sum += part;
+      for (int g = 0; g < G::order; ++g)
+        CFEBI_CHECK_CLOSE(symmetry::project_normal_derivative<G>(chi, gradient, G::elements[g].apply(x), G::elements[g].apply(n)),
+                          static_cast<double>(symmetry::character<G>(chi, g)) * part, 1e-14, 1e-14);
+    }
+    CFEBI_CHECK_CLOSE(sum, data, 1e-14, 1e-14);
+  }
+}
+
 TEMPLATE_TEST_CASE("Rigid modes: the generalised normal of a reflected point with its reflected normal is the original times the mode's character",
                    "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
                    symmetry::TwoPlanes)

@@ -30,6 +30,7 @@
 #include <concepts>
 #include <cstddef>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 namespace cfebi::symmetry {
@@ -183,6 +184,24 @@ auto project(int irrep, const Function& f, const Point3& x)
   using Value = decltype(f(x));
   Value sum{};
   for (int g = 0; g < G::order; ++g) sum += static_cast<double>(character<G>(irrep, g)) * f(G::elements[static_cast<std::size_t>(g)].apply(x));
+  return sum / static_cast<double>(G::order);
+}
+
+/// The projection of normal-derivative data f(x, n) = ∇ψ(x) · n on a mirror-symmetric surface
+/// (the diffraction data −∂φ0/∂n of an incident wave, with ψ = −φ0): the normal at g x is g n, so
+/// P_χ f(x, n) = (1/|G|) Σ_g χ(g) ∇ψ(g x) · (g n). `gradient(x)` returns ∇ψ (three real or complex
+/// components). The result is of type χ: P_χ f(g x, g n) = χ(g) P_χ f(x, n).
+template <SymmetryGroup G, class Gradient>
+auto project_normal_derivative(int irrep, const Gradient& gradient, const Point3& x, const Point3& n)
+{
+  using Value = std::decay_t<decltype(gradient(x)[0])>;
+  Value sum{};
+  for (int g = 0; g < G::order; ++g) {
+    const Operation op = G::elements[static_cast<std::size_t>(g)];
+    const auto d = gradient(op.apply(x));
+    const Point3 gn = op.apply(n);
+    sum += static_cast<double>(character<G>(irrep, g)) * (d[0] * gn[0] + d[1] * gn[1] + d[2] * gn[2]);
+  }
   return sum / static_cast<double>(G::order);
 }
 
