@@ -2,6 +2,8 @@
 // projections of data onto irreps, the action on rigid modes against the generalised normals of
 // reflected points, the conditions on the mirror planes and the mirror-twin combinations.
 #include <cfebi/symmetry.hpp>
+#include <cfebi/element/hex20.hpp>
+#include <cfebi/mesh/shapes.hpp>
 
 #include "support/tolerance.hpp"
 
@@ -246,6 +248,32 @@ TEST_CASE("Conditions on the mirror planes: even character natural, odd characte
   CHECK(symmetry::has_mirror<symmetry::ReflectionX>(0));
   CHECK_FALSE(symmetry::has_mirror<symmetry::ReflectionX>(1));
   CHECK_FALSE(symmetry::has_mirror<symmetry::Trivial>(0));
+}
+
+TEST_CASE("Dirichlet nodes of a quarter mesh: the nodes of the odd planes, nothing for ee",
+          "[symmetry][property]")
+{
+  using symmetry::TwoPlanes;
+  mesh::ShapeOptions o;
+  o.domain = mesh::Domain::quarter;
+  const auto m = mesh::barge<element::Hex20>(1.0, 0.6, 0.2, o).mesh;
+  CHECK(symmetry::dirichlet_nodes<TwoPlanes>(m, TwoPlanes::ee).empty());
+  const auto oe = symmetry::dirichlet_nodes<TwoPlanes>(m, TwoPlanes::oe);
+  const auto eo = symmetry::dirichlet_nodes<TwoPlanes>(m, TwoPlanes::eo);
+  const auto oo = symmetry::dirichlet_nodes<TwoPlanes>(m, TwoPlanes::oo);
+  REQUIRE(!oe.empty());
+  REQUIRE(!eo.empty());
+  int on_x = 0, on_y = 0, on_axis = 0;
+  for (int n = 0; n < m.n_nodes(); ++n) {
+    on_x += m.nodes[n][0] == 0.0;
+    on_y += m.nodes[n][1] == 0.0;
+    on_axis += m.nodes[n][0] == 0.0 && m.nodes[n][1] == 0.0;
+  }
+  for (int n : oe) CHECK(m.nodes[n][0] == 0.0);
+  for (int n : eo) CHECK(m.nodes[n][1] == 0.0);
+  CHECK(static_cast<int>(oe.size()) == on_x);
+  CHECK(static_cast<int>(eo.size()) == on_y);
+  CHECK(static_cast<int>(oo.size()) == on_x + on_y - on_axis);
 }
 
 namespace {

@@ -176,6 +176,25 @@ PlaneCondition plane_condition(int irrep, mesh::BoundaryKind plane)
   return plane_condition<G>(irrep, plane == mesh::BoundaryKind::symmetry_x ? 0 : 1);
 }
 
+/// The nodes of a half or quarter mesh on which irrep `irrep` takes φ = 0: the nodes of its faces
+/// tagged symmetry_x / symmetry_y whose plane is odd for the irrep (sorted, each once). The even
+/// planes need nothing (natural condition).
+template <SymmetryGroup G, class Mesh>
+std::vector<int> dirichlet_nodes(const Mesh& m, int irrep)
+{
+  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::dirichlet_nodes: irrep " << irrep << " is not in [0, " << G::order << ")");
+  std::vector<char> on(static_cast<std::size_t>(m.n_nodes()), 0);
+  for (const auto& f : m.boundary_faces) {
+    if (f.tag.kind != mesh::BoundaryKind::symmetry_x && f.tag.kind != mesh::BoundaryKind::symmetry_y) continue;
+    if (plane_condition<G>(irrep, f.tag.kind) != PlaneCondition::dirichlet) continue;
+    for (int node : m.face_nodes(f)) on[static_cast<std::size_t>(node)] = 1;
+  }
+  std::vector<int> nodes;
+  for (int n = 0; n < m.n_nodes(); ++n)
+    if (on[static_cast<std::size_t>(n)]) nodes.push_back(n);
+  return nodes;
+}
+
 /// The projection P_χ f(x) = (1/|G|) Σ_g χ(g) f(g x) of a point function f (real or complex
 /// values) at x.
 template <SymmetryGroup G, class Function>

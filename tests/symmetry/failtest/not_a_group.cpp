@@ -1,5 +1,5 @@
-// Must not compile: a type whose tables are not a group (σ_x without its square's closure is
-// fine, but a character that is no homomorphism is not) in a slot constrained by SymmetryGroup.
+// Must not compile: tables whose second character is no homomorphism (χ(e) = −1) in a slot
+// constrained by SymmetryGroup; the slot's static_assert gives the sentence.
 #include <cfebi/symmetry.hpp>
 
 struct BrokenCharacters {
