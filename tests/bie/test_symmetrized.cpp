@@ -50,13 +50,13 @@ struct Differences {
 // completion; the full operators' rows at the fundamental collocation points against U_χ, V_χ
 // (relative, max norm), and the same for the DtN maps.
 template <class G, class Green>
-Differences compare_with_full(const bie::Box& box, double h, const Green& green, double nu)
+Differences compare_with_full(const bie::BoundarySurface<Quad8>& s, const Green& green, double nu,
+                              const symmetry::BodyPermutation<G>& boxes = {})
 {
-  const auto s = bie::box_surface<Quad8>(box, h, {.fundamental = planes_of<G>()});
   const auto model = bie::singular_model(green);
   const auto reduced_static = bie::symmetrized_static_operators<G>(s, model);
   const auto reduced = bie::symmetrized_frequency_operators(s, reduced_static, green, nu);
-  const auto completion = bie::mirror_completion<G>(s);
+  const auto completion = bie::mirror_completion<G>(s, boxes);
   const auto& full = completion.surface;
   const auto full_static = bie::static_operators(full, model);
   const auto f = bie::frequency_operators(full, full_static, green, nu);
@@ -88,6 +88,12 @@ Differences compare_with_full(const bie::Box& box, double h, const Green& green,
     d.dtn = std::max(d.dtn, max_abs(back - dtn_full.head(s.n_flux())) / max_abs(dtn_full));
   }
   return d;
+}
+
+template <class G, class Green>
+Differences compare_with_full(const bie::Box& box, double h, const Green& green, double nu)
+{
+  return compare_with_full<G>(bie::box_surface<Quad8>(box, h, {.fundamental = planes_of<G>()}), green, nu);
 }
 
 // Σ_g χ(g) G(x; g x_s): an exact outgoing solution of type χ with its sources inside the box.
@@ -263,6 +269,19 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
     CHECK(d.inactive_flux <= tolerance);
+  }
+  SECTION("mirror twins: two boxes exchanged by x = 0, finite depth")
+  {
+    // The fundamental surface is the box of body 1 (x > 0) alone; σ_x maps it onto body 0's.
+    const green::FiniteDepthGreen g(nu, 1.0);
+    const auto boxes = symmetry::body_permutation<symmetry::ReflectionX>({{-0.7, 0.1, 0.0}, {0.7, 0.1, 0.0}});
+    const auto s = bie::box_surface<Quad8>({0.7, 0.1, 0.4, 0.3, 0.5, false}, 0.25, {.box_id = 1});
+    const auto d = compare_with_full<symmetry::ReflectionX>(s, g, nu, boxes);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    CHECK(d.U <= tolerance);
+    CHECK(d.V <= tolerance);
+    CHECK(d.dtn <= tolerance);
+    CHECK(d.inactive_flux == 0.0);  // nothing lies on the mirror
   }
   SECTION("both planes, finite depth, box on the seabed")
   {
