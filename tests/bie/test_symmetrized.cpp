@@ -1,15 +1,15 @@
 // The integral equation of a symmetric problem, irrep by irrep (bie/symmetrized.hpp): the
 // image-combined operators U_χ, V_χ on a fundamental surface against the full operators of its
 // mirror completion, and the DtN map of each irrep on exact outgoing solutions of its parity.
-#include <cfebi/bie/symmetrized.hpp>
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/operators.hpp>
+#include <cfebi/bie/symmetrized.hpp>
 #include <cfebi/bie/verification.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/element/quad8.hpp>
-#include <cfebi/mesh/shapes.hpp>
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/green/infinite_depth.hpp>
+#include <cfebi/mesh/shapes.hpp>
 #include <cfebi/symmetry.hpp>
 
 #include "support/tolerance.hpp"
@@ -31,7 +31,10 @@ bie::SymmetryPlanes planes_of()
   return {symmetry::has_mirror<G>(0), symmetry::has_mirror<G>(1)};
 }
 
-double max_abs(const Eigen::VectorXcd& v) { return v.cwiseAbs().maxCoeff(); }
+double max_abs(const Eigen::VectorXcd& v)
+{
+  return v.cwiseAbs().maxCoeff();
+}
 
 // Random complex values on the active unknowns, zero on the others.
 Eigen::VectorXcd random_on(const std::vector<int>& active, int n, std::mt19937& rng)
@@ -68,21 +71,25 @@ Differences compare_with_full(const bie::BoundarySurface<Quad8>& s, const Green&
     const auto active = bie::active_unknowns<G>(s, chi);
     const Eigen::VectorXcd phi = random_on(active.potential, s.n_potential(), rng);
     const Eigen::VectorXcd q = random_on(active.flux, s.n_flux(), rng);
-    const Eigen::VectorXcd phi_full = bie::extend<G>(completion.potential, full.n_potential(), chi, phi);
+    const Eigen::VectorXcd phi_full =
+        bie::extend<G>(completion.potential, full.n_potential(), chi, phi);
     const Eigen::VectorXcd q_full = bie::extend<G>(completion.flux, full.n_flux(), chi, q);
     // the fundamental rows are the first n_flux of the completion
-    const Eigen::VectorXcd u_full = (f.U * phi_full).head(s.n_flux()), v_full = (f.V * q_full).head(s.n_flux());
+    const Eigen::VectorXcd u_full = (f.U * phi_full).head(s.n_flux()),
+                           v_full = (f.V * q_full).head(s.n_flux());
     const Eigen::VectorXcd u_red = reduced[chi].U * phi, v_red = reduced[chi].V * q;
     d.U = std::max(d.U, max_abs(u_full - u_red) / max_abs(u_full));
     d.V = std::max(d.V, max_abs(v_full - v_red) / max_abs(v_full));
     const Eigen::VectorXcd dtn_full = full_dtn * phi_full;
-    const Eigen::VectorXcd dtn_red = bie::symmetrized_dirichlet_to_neumann<G>(s, reduced[chi], chi) * phi;
+    const Eigen::VectorXcd dtn_red =
+        bie::symmetrized_dirichlet_to_neumann<G>(s, reduced[chi], chi) * phi;
     d.dtn = std::max(d.dtn, max_abs(dtn_full.head(s.n_flux()) - dtn_red) / max_abs(dtn_full));
     // the full DtN map keeps the type: the flux unknowns that vanish by parity come out zero
     std::vector<bool> is_active(static_cast<std::size_t>(s.n_flux()), false);
     for (int i : active.flux) is_active[static_cast<std::size_t>(i)] = true;
     for (int i = 0; i < s.n_flux(); ++i)
-      if (!is_active[static_cast<std::size_t>(i)]) d.inactive_flux = std::max(d.inactive_flux, std::abs(dtn_full(i)) / max_abs(dtn_full));
+      if (!is_active[static_cast<std::size_t>(i)])
+        d.inactive_flux = std::max(d.inactive_flux, std::abs(dtn_full(i)) / max_abs(dtn_full));
     // and the image of a type-χ flux is χ(g) times it
     const Eigen::VectorXcd back = bie::project<G>(completion.flux, chi, dtn_full);
     d.dtn = std::max(d.dtn, max_abs(back - dtn_full.head(s.n_flux())) / max_abs(dtn_full));
@@ -93,7 +100,8 @@ Differences compare_with_full(const bie::BoundarySurface<Quad8>& s, const Green&
 template <class G, class Green>
 Differences compare_with_full(const bie::Box& box, double h, const Green& green, double nu)
 {
-  return compare_with_full<G>(bie::box_surface<Quad8>(box, h, {.fundamental = planes_of<G>()}), green, nu);
+  return compare_with_full<G>(bie::box_surface<Quad8>(box, h, {.fundamental = planes_of<G>()}),
+                              green, nu);
 }
 
 // Σ_g χ(g) G(x; g x_s): an exact outgoing solution of type χ with its sources inside the box.
@@ -115,7 +123,8 @@ struct SymmetricSources {
     std::array<std::complex<double>, 3> v{};
     for (int g = 0; g < G::order; ++g) {
       const auto d = bie::PointSourceField<Green>{green, G::elements[g].apply(source)}.gradient(p);
-      for (int k = 0; k < 3; ++k) v[k] += static_cast<double>(symmetry::character<G>(irrep, g)) * d[k];
+      for (int k = 0; k < 3; ++k)
+        v[k] += static_cast<double>(symmetry::character<G>(irrep, g)) * d[k];
     }
     return v;
   }
@@ -124,8 +133,8 @@ struct SymmetricSources {
 // Flux error of irrep χ's DtN map on the fundamental surface, and of the full DtN map on the mirror
 // completion (the same discrete problem: equal to round-off).
 template <class G, class Green>
-std::pair<double, double> dtn_error(const bie::Box& box, double h, const Green& green, double nu, const Point3& source, int chi,
-                                    bool with_full)
+std::pair<double, double> dtn_error(const bie::Box& box, double h, const Green& green, double nu,
+                                    const Point3& source, int chi, bool with_full)
 {
   const auto s = bie::box_surface<Quad8>(box, h, {.fundamental = planes_of<G>()});
   const auto model = bie::singular_model(green);
@@ -143,7 +152,9 @@ std::pair<double, double> dtn_error(const bie::Box& box, double h, const Green& 
     const auto full_static = bie::static_operators(full, model);
     Eigen::VectorXcd phi_full(full.n_potential());
     for (int j = 0; j < full.n_potential(); ++j) phi_full(j) = exact.value(full.nodes[j]);
-    const Eigen::VectorXcd q_full = bie::dirichlet_to_neumann(bie::frequency_operators(full, full_static, green, nu)) * phi_full;
+    const Eigen::VectorXcd q_full =
+        bie::dirichlet_to_neumann(bie::frequency_operators(full, full_static, green, nu)) *
+        phi_full;
     full_error = bie::flux_relative_error(full, full_static, q_full, exact);
   }
   return {reduced, full_error};
@@ -151,8 +162,10 @@ std::pair<double, double> dtn_error(const bie::Box& box, double h, const Green& 
 
 }  // namespace
 
-TEST_CASE("Fundamental box surfaces: mirror nodes keep their collocation points on the mirror; the completion is symmetric",
-          "[bie][property]")
+TEST_CASE(
+    "Fundamental box surfaces: mirror nodes keep their collocation points on the mirror; the "
+    "completion is symmetric",
+    "[bie][property]")
 {
   const bie::Box box{0.0, 0.0, 0.5, 0.75, 0.5, false};
   const double h = 0.25;
@@ -173,9 +186,11 @@ TEST_CASE("Fundamental box surfaces: mirror nodes keep their collocation points 
   const auto full_half = bie::mirror_completion<symmetry::ReflectionX>(half);
   const auto full_quarter = bie::mirror_completion<symmetry::TwoPlanes>(quarter);
   for (const auto* full : {&full_half.surface, &full_quarter.surface}) {
-    const auto& group = full == &full_half.surface ? std::vector<symmetry::Operation>{symmetry::identity, {-1, 1}}
-                                                   : std::vector<symmetry::Operation>(symmetry::TwoPlanes::elements.begin(),
-                                                                                      symmetry::TwoPlanes::elements.end());
+    const auto& group =
+        full == &full_half.surface
+            ? std::vector<symmetry::Operation>{symmetry::identity, {-1, 1}}
+            : std::vector<symmetry::Operation>(symmetry::TwoPlanes::elements.begin(),
+                                               symmetry::TwoPlanes::elements.end());
     CHECK(full->n_elements() == whole.n_elements());
     CHECK(full->n_potential() == whole.n_potential());
     CHECK(full->n_flux() == whole.n_flux());
@@ -185,7 +200,9 @@ TEST_CASE("Fundamental box surfaces: mirror nodes keep their collocation points 
       for (const auto& op : group) {
         const Point3 y = op.apply(c.x);
         int found = 0;
-        for (const auto& d : full->collocation) found += std::abs(d.x[0] - y[0]) + std::abs(d.x[1] - y[1]) + std::abs(d.x[2] - y[2]) < 1e-12;
+        for (const auto& d : full->collocation)
+          found +=
+              std::abs(d.x[0] - y[0]) + std::abs(d.x[1] - y[1]) + std::abs(d.x[2] - y[2]) < 1e-12;
         CHECK(found == 1);
       }
     // collocation points lie on their elements
@@ -201,8 +218,10 @@ TEST_CASE("Fundamental box surfaces: mirror nodes keep their collocation points 
   CHECK(full_quarter.potential[3].size() == static_cast<std::size_t>(quarter.n_potential()));
 }
 
-TEST_CASE("The S_J surface of a half or quarter mesh is a fundamental surface whose completion is the full mesh's",
-          "[bie][property]")
+TEST_CASE(
+    "The S_J surface of a half or quarter mesh is a fundamental surface whose completion is the "
+    "full mesh's",
+    "[bie][property]")
 {
   mesh::ShapeOptions o;
   o.level = 1;
@@ -221,7 +240,8 @@ TEST_CASE("The S_J surface of a half or quarter mesh is a fundamental surface wh
     // every full mesh node is a node of the completion
     for (const auto& p : whole.nodes) {
       int found = 0;
-      for (const auto& q : completion.surface.nodes) found += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-12;
+      for (const auto& q : completion.surface.nodes)
+        found += std::abs(p[0] - q[0]) + std::abs(p[1] - q[1]) + std::abs(p[2] - q[2]) < 1e-12;
       CHECK(found == 1);
     }
   };
@@ -233,8 +253,10 @@ TEST_CASE("The S_J surface of a half or quarter mesh is a fundamental surface wh
   check(quarter, bie::mirror_completion<symmetry::TwoPlanes>(quarter), true);
 }
 
-TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of their type, deep and finite depth, one and two planes",
-          "[bie][accuracy]")
+TEST_CASE(
+    "Irrep operators U_chi, V_chi equal the full operators on vectors of their type, deep and "
+    "finite depth, one and two planes",
+    "[bie][accuracy]")
 {
   const double nu = 1.2;
   // 1e-10: the quadratures of the image pairs are the images of the full surface's quadratures,
@@ -243,8 +265,10 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   SECTION("x = 0, deep water, lifted box")
   {
     const green::InfiniteDepthGreen g(nu);
-    const auto d = compare_with_full<symmetry::ReflectionX>({0.0, 0.3, 0.5, 0.4, 0.5, false}, 0.25, g, nu);
-    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    const auto d =
+        compare_with_full<symmetry::ReflectionX>({0.0, 0.3, 0.5, 0.4, 0.5, false}, 0.25, g, nu);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux "
+              << d.inactive_flux);
     CHECK(d.U <= tolerance);
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
@@ -253,8 +277,10 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   SECTION("y = 0, finite depth, lifted box")
   {
     const green::FiniteDepthGreen g(nu, 1.0);
-    const auto d = compare_with_full<symmetry::ReflectionY>({0.2, 0.0, 0.4, 0.5, 0.6, false}, 0.25, g, nu);
-    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    const auto d =
+        compare_with_full<symmetry::ReflectionY>({0.2, 0.0, 0.4, 0.5, 0.6, false}, 0.25, g, nu);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux "
+              << d.inactive_flux);
     CHECK(d.U <= tolerance);
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
@@ -263,8 +289,10 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   SECTION("both planes, deep water, lifted box")
   {
     const green::InfiniteDepthGreen g(nu);
-    const auto d = compare_with_full<symmetry::TwoPlanes>({0.0, 0.0, 0.5, 0.4, 0.5, false}, 0.25, g, nu);
-    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    const auto d =
+        compare_with_full<symmetry::TwoPlanes>({0.0, 0.0, 0.5, 0.4, 0.5, false}, 0.25, g, nu);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux "
+              << d.inactive_flux);
     CHECK(d.U <= tolerance);
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
@@ -274,10 +302,12 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   {
     // The fundamental surface is the box of body 1 (x > 0) alone; σ_x maps it onto body 0's.
     const green::FiniteDepthGreen g(nu, 1.0);
-    const auto boxes = symmetry::body_permutation<symmetry::ReflectionX>({{-0.7, 0.1, 0.0}, {0.7, 0.1, 0.0}});
+    const auto boxes =
+        symmetry::body_permutation<symmetry::ReflectionX>({{-0.7, 0.1, 0.0}, {0.7, 0.1, 0.0}});
     const auto s = bie::box_surface<Quad8>({0.7, 0.1, 0.4, 0.3, 0.5, false}, 0.25, {.box_id = 1});
     const auto d = compare_with_full<symmetry::ReflectionX>(s, g, nu, boxes);
-    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux "
+              << d.inactive_flux);
     CHECK(d.U <= tolerance);
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
@@ -286,8 +316,10 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   SECTION("both planes, finite depth, box on the seabed")
   {
     const green::FiniteDepthGreen g(nu, 1.0);
-    const auto d = compare_with_full<symmetry::TwoPlanes>({0.0, 0.0, 0.5, 0.4, 1.0, true}, 0.25, g, nu);
-    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux " << d.inactive_flux);
+    const auto d =
+        compare_with_full<symmetry::TwoPlanes>({0.0, 0.0, 0.5, 0.4, 1.0, true}, 0.25, g, nu);
+    INFO("U " << d.U << ", V " << d.V << ", DtN " << d.dtn << ", inactive flux "
+              << d.inactive_flux);
     CHECK(d.U <= tolerance);
     CHECK(d.V <= tolerance);
     CHECK(d.dtn <= tolerance);
@@ -295,8 +327,10 @@ TEST_CASE("Irrep operators U_chi, V_chi equal the full operators on vectors of t
   }
 }
 
-TEST_CASE("Irrep DtN maps reproduce exact outgoing solutions of each parity at order >= 2, as the full map does",
-          "[bie][accuracy]")
+TEST_CASE(
+    "Irrep DtN maps reproduce exact outgoing solutions of each parity at order >= 2, as the full "
+    "map does",
+    "[bie][accuracy]")
 {
   const double nu = 1.0;
   const bie::Box box{0.0, 0.0, 0.5, 0.5, 0.5, false};
@@ -305,10 +339,12 @@ TEST_CASE("Irrep DtN maps reproduce exact outgoing solutions of each parity at o
   {
     const green::InfiniteDepthGreen g(nu);
     for (int chi = 0; chi < 2; ++chi) {
-      const auto [e0, full0] = dtn_error<symmetry::ReflectionX>(box, 0.25, g, nu, source, chi, true);
-      const auto [e1, unused] = dtn_error<symmetry::ReflectionX>(box, 0.125, g, nu, source, chi, false);
-      INFO("irrep " << symmetry::ReflectionX::irrep_names[chi] << ": errors " << e0 << " (full " << full0 << ") " << e1
-                    << ", rate " << std::log2(e0 / e1));
+      const auto [e0, full0] =
+          dtn_error<symmetry::ReflectionX>(box, 0.25, g, nu, source, chi, true);
+      const auto [e1, unused] =
+          dtn_error<symmetry::ReflectionX>(box, 0.125, g, nu, source, chi, false);
+      INFO("irrep " << symmetry::ReflectionX::irrep_names[chi] << ": errors " << e0 << " (full "
+                    << full0 << ") " << e1 << ", rate " << std::log2(e0 / e1));
       CHECK(test::close(e0, full0, 1e-9));
       CHECK(std::log2(e0 / e1) >= 2.0);
       CHECK(e1 < 0.05);
@@ -319,9 +355,10 @@ TEST_CASE("Irrep DtN maps reproduce exact outgoing solutions of each parity at o
     const green::FiniteDepthGreen g(nu, 1.0);
     for (int chi = 0; chi < 4; ++chi) {
       const auto [e0, full0] = dtn_error<symmetry::TwoPlanes>(box, 0.25, g, nu, source, chi, true);
-      const auto [e1, unused] = dtn_error<symmetry::TwoPlanes>(box, 0.125, g, nu, source, chi, false);
-      INFO("irrep " << symmetry::TwoPlanes::irrep_names[chi] << ": errors " << e0 << " (full " << full0 << ") " << e1
-                    << ", rate " << std::log2(e0 / e1));
+      const auto [e1, unused] =
+          dtn_error<symmetry::TwoPlanes>(box, 0.125, g, nu, source, chi, false);
+      INFO("irrep " << symmetry::TwoPlanes::irrep_names[chi] << ": errors " << e0 << " (full "
+                    << full0 << ") " << e1 << ", rate " << std::log2(e0 / e1));
       CHECK(test::close(e0, full0, 1e-9));
       CHECK(std::log2(e0 / e1) >= 2.0);
       CHECK(e1 < 0.05);
@@ -333,8 +370,10 @@ TEST_CASE("Symmetrized operators reject a surface outside the fundamental domain
 {
   const bie::Box box{0.0, 0.0, 0.5, 0.5, 0.5, false};
   const auto whole = bie::box_surface<Quad8>(box, 0.5);
-  CHECK_THROWS_WITH(bie::symmetrized_static_operators<symmetry::ReflectionX>(whole, bie::SingularModel{}),
-                    Catch::Contains("fundamental part"));
-  CHECK_THROWS_WITH(bie::box_surface<Quad8>(bie::Box{0.1, 0.0, 0.5, 0.5, 0.5, false}, 0.5, {.fundamental = {true, false}}),
+  CHECK_THROWS_WITH(
+      bie::symmetrized_static_operators<symmetry::ReflectionX>(whole, bie::SingularModel{}),
+      Catch::Contains("fundamental part"));
+  CHECK_THROWS_WITH(bie::box_surface<Quad8>(bie::Box{0.1, 0.0, 0.5, 0.5, 0.5, false}, 0.5,
+                                            {.fundamental = {true, false}}),
                     Catch::Contains("centred on x = 0"));
 }

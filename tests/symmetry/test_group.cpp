@@ -1,9 +1,9 @@
 // Symmetry groups (symmetry/group.hpp, reflection.hpp, two_planes.hpp): the group tables, the
 // projections of data onto irreps, the action on rigid modes against the generalised normals of
 // reflected points, the conditions on the mirror planes and the mirror-twin combinations.
-#include <cfebi/symmetry.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/mesh/shapes.hpp>
+#include <cfebi/symmetry.hpp>
 
 #include "support/tolerance.hpp"
 
@@ -55,7 +55,9 @@ struct RandomFunction {
   std::complex<double> operator()(const Point3& x) const
   {
     std::complex<double> s{};
-    for (int i = 0; i < 4; ++i) s += a[i] * std::exp(std::complex<double>(0.3 * x[2], k[i][0] * x[0] + k[i][1] * x[1] + k[i][2] * x[2] + i));
+    for (int i = 0; i < 4; ++i)
+      s += a[i] * std::exp(std::complex<double>(
+                      0.3 * x[2], k[i][0] * x[0] + k[i][1] * x[1] + k[i][2] * x[2] + i));
     return s;
   }
 };
@@ -78,15 +80,21 @@ struct NoTables {};
 
 }  // namespace
 
-static_assert(symmetry::SymmetryGroup<symmetry::Trivial> && symmetry::SymmetryGroup<symmetry::TwoPlanes>);
-static_assert(!symmetry::SymmetryGroup<NotClosedTwo>, "a character with χ(e) = −1 is no homomorphism");
-static_assert(symmetry::SymmetryGroup<NotClosed>, "{e, half turn} is closed: a valid group (not one of cfebi's, but legal)");
+static_assert(symmetry::SymmetryGroup<symmetry::Trivial> &&
+              symmetry::SymmetryGroup<symmetry::TwoPlanes>);
+static_assert(!symmetry::SymmetryGroup<NotClosedTwo>,
+              "a character with χ(e) = −1 is no homomorphism");
+static_assert(symmetry::SymmetryGroup<NotClosed>,
+              "{e, half turn} is closed: a valid group (not one of cfebi's, but legal)");
 static_assert(!symmetry::SymmetryGroup<NoTables>, "a type without tables is no group");
-static_assert(symmetry::rigid_mode_irrep<symmetry::TwoPlanes>(5) == symmetry::TwoPlanes::oo, "yaw is odd in x and y");
+static_assert(symmetry::rigid_mode_irrep<symmetry::TwoPlanes>(5) == symmetry::TwoPlanes::oo,
+              "yaw is odd in x and y");
 
-TEMPLATE_TEST_CASE("A symmetry group is closed, starts with the identity, and its characters are orthogonal homomorphisms",
-                   "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
-                   symmetry::TwoPlanes)
+TEMPLATE_TEST_CASE(
+    "A symmetry group is closed, starts with the identity, and its characters are orthogonal "
+    "homomorphisms",
+    "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
+    symmetry::TwoPlanes)
 {
   using G = TestType;
   CHECK(G::elements[0] == symmetry::identity);
@@ -97,14 +105,16 @@ TEMPLATE_TEST_CASE("A symmetry group is closed, starts with the identity, and it
       const int gh = symmetry::element_index<G>(a * G::elements[h]);
       REQUIRE(gh >= 0);
       for (int chi = 0; chi < G::order; ++chi)
-        CHECK(symmetry::character<G>(chi, gh) == symmetry::character<G>(chi, g) * symmetry::character<G>(chi, h));
+        CHECK(symmetry::character<G>(chi, gh) ==
+              symmetry::character<G>(chi, g) * symmetry::character<G>(chi, h));
     }
   }
   for (int a = 0; a < G::order; ++a) {
     CHECK(symmetry::character<G>(a, 0) == 1);
     for (int b = 0; b < G::order; ++b) {
       int sum = 0;
-      for (int g = 0; g < G::order; ++g) sum += symmetry::character<G>(a, g) * symmetry::character<G>(b, g);
+      for (int g = 0; g < G::order; ++g)
+        sum += symmetry::character<G>(a, g) * symmetry::character<G>(b, g);
       CHECK(sum == (a == b ? G::order : 0));
     }
   }
@@ -116,9 +126,11 @@ TEMPLATE_TEST_CASE("A symmetry group is closed, starts with the identity, and it
   }
 }
 
-TEMPLATE_TEST_CASE("Projections onto the irreps are idempotent, of their type, mutually orthogonal and sum to the identity",
-                   "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
-                   symmetry::TwoPlanes)
+TEMPLATE_TEST_CASE(
+    "Projections onto the irreps are idempotent, of their type, mutually orthogonal and sum to the "
+    "identity",
+    "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
+    symmetry::TwoPlanes)
 {
   using G = TestType;
   std::mt19937 rng(7);
@@ -134,25 +146,30 @@ TEMPLATE_TEST_CASE("Projections onto the irreps are idempotent, of their type, m
       // idempotent: P_χ P_χ f = P_χ f; type χ: (P_χ f)(g x) = χ(g) (P_χ f)(x)
       CFEBI_CHECK_CLOSE(symmetry::project<G>(chi, p, x), px, 1e-14, 1e-14);
       for (int g = 0; g < G::order; ++g)
-        CFEBI_CHECK_CLOSE(p(G::elements[g].apply(x)), static_cast<double>(symmetry::character<G>(chi, g)) * px, 1e-14, 1e-14);
+        CFEBI_CHECK_CLOSE(p(G::elements[g].apply(x)),
+                          static_cast<double>(symmetry::character<G>(chi, g)) * px, 1e-14, 1e-14);
       for (int other = 0; other < G::order; ++other)
-        if (other != chi) CHECK(std::abs(symmetry::project<G>(other, p, x)) <= 1e-14 * std::abs(f(x)));
+        if (other != chi)
+          CHECK(std::abs(symmetry::project<G>(other, p, x)) <= 1e-14 * std::abs(f(x)));
     }
     CFEBI_CHECK_CLOSE(sum, f(x), 1e-14, 1e-14);
   }
 }
 
-TEMPLATE_TEST_CASE("Incident-wave normal derivatives split into irreps of their type that sum back to the data",
-                   "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
-                   symmetry::TwoPlanes)
+TEMPLATE_TEST_CASE(
+    "Incident-wave normal derivatives split into irreps of their type that sum back to the data",
+    "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
+    symmetry::TwoPlanes)
 {
   using G = TestType;
   using C = std::complex<double>;
-  // ∇φ0 of a deep-water incident wave e^{kz} e^{ik(x cos β + y sin β)} at a heading with no symmetry
+  // ∇φ0 of a deep-water incident wave e^{kz} e^{ik(x cos β + y sin β)} at a heading with no
+  // symmetry
   const double k = 1.3, beta = 0.4;
   auto gradient = [&](const Point3& x) {
     const C phase = std::exp(C(k * x[2], k * (x[0] * std::cos(beta) + x[1] * std::sin(beta))));
-    return std::array<C, 3>{C(0, k * std::cos(beta)) * phase, C(0, k * std::sin(beta)) * phase, k * phase};
+    return std::array<C, 3>{C(0, k * std::cos(beta)) * phase, C(0, k * std::sin(beta)) * phase,
+                            k * phase};
   };
   std::mt19937 rng(13);
   std::uniform_real_distribution<double> u(-1, 1);
@@ -166,16 +183,19 @@ TEMPLATE_TEST_CASE("Incident-wave normal derivatives split into irreps of their 
       const C part = symmetry::project_normal_derivative<G>(chi, gradient, x, n);
       sum += part;
       for (int g = 0; g < G::order; ++g)
-        CFEBI_CHECK_CLOSE(symmetry::project_normal_derivative<G>(chi, gradient, G::elements[g].apply(x), G::elements[g].apply(n)),
+        CFEBI_CHECK_CLOSE(symmetry::project_normal_derivative<G>(
+                              chi, gradient, G::elements[g].apply(x), G::elements[g].apply(n)),
                           static_cast<double>(symmetry::character<G>(chi, g)) * part, 1e-14, 1e-14);
     }
     CFEBI_CHECK_CLOSE(sum, data, 1e-14, 1e-14);
   }
 }
 
-TEMPLATE_TEST_CASE("Rigid modes: the generalised normal of a reflected point with its reflected normal is the original times the mode's character",
-                   "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
-                   symmetry::TwoPlanes)
+TEMPLATE_TEST_CASE(
+    "Rigid modes: the generalised normal of a reflected point with its reflected normal is the "
+    "original times the mode's character",
+    "[symmetry][property]", symmetry::Trivial, symmetry::ReflectionX, symmetry::ReflectionY,
+    symmetry::TwoPlanes)
 {
   using G = TestType;
   std::mt19937 rng(11);
@@ -190,7 +210,8 @@ TEMPLATE_TEST_CASE("Rigid modes: the generalised normal of a reflected point wit
       const auto Ng = generalised_normal(op.apply(x), op.apply(n), x_ref);
       for (int j = 0; j < 6; ++j) {
         CHECK(Ng[j] == Approx(symmetry::rigid_mode_sign(op, j) * N[j]).margin(1e-14));
-        CHECK(symmetry::character<G>(symmetry::rigid_mode_irrep<G>(j), g) == symmetry::rigid_mode_sign(op, j));
+        CHECK(symmetry::character<G>(symmetry::rigid_mode_irrep<G>(j), g) ==
+              symmetry::rigid_mode_sign(op, j));
       }
       // The rigid displacement field u(x) = t + θ × (x − x_ref) maps as a polar vector field:
       // the displacement g·ξ = (g t, det(g) g θ) gives g u at g x.
@@ -208,19 +229,22 @@ TEMPLATE_TEST_CASE("Rigid modes: the generalised normal of a reflected point wit
   }
 }
 
-TEST_CASE("Rigid modes of a doubly symmetric body: heave ee, surge and pitch oe, sway and roll eo, yaw oo",
-          "[symmetry][property]")
+TEST_CASE(
+    "Rigid modes of a doubly symmetric body: heave ee, surge and pitch oe, sway and roll eo, yaw "
+    "oo",
+    "[symmetry][property]")
 {
   using symmetry::TwoPlanes;
-  constexpr std::array<int, 6> expected{TwoPlanes::oe, TwoPlanes::eo, TwoPlanes::ee, TwoPlanes::eo, TwoPlanes::oe, TwoPlanes::oo};
+  constexpr std::array<int, 6> expected{TwoPlanes::oe, TwoPlanes::eo, TwoPlanes::ee,
+                                        TwoPlanes::eo, TwoPlanes::oe, TwoPlanes::oo};
   for (int j = 0; j < 6; ++j) CHECK(symmetry::rigid_mode_irrep<TwoPlanes>(j) == expected[j]);
   using symmetry::ReflectionX;
-  constexpr std::array<int, 6> in_x{ReflectionX::odd, ReflectionX::even, ReflectionX::even,
-                                    ReflectionX::even, ReflectionX::odd, ReflectionX::odd};
+  constexpr std::array<int, 6> in_x{ReflectionX::odd,  ReflectionX::even, ReflectionX::even,
+                                    ReflectionX::even, ReflectionX::odd,  ReflectionX::odd};
   for (int j = 0; j < 6; ++j) CHECK(symmetry::rigid_mode_irrep<ReflectionX>(j) == in_x[j]);
   using symmetry::ReflectionY;
-  constexpr std::array<int, 6> in_y{ReflectionY::even, ReflectionY::odd, ReflectionY::even,
-                                    ReflectionY::odd, ReflectionY::even, ReflectionY::odd};
+  constexpr std::array<int, 6> in_y{ReflectionY::even, ReflectionY::odd,  ReflectionY::even,
+                                    ReflectionY::odd,  ReflectionY::even, ReflectionY::odd};
   for (int j = 0; j < 6; ++j) CHECK(symmetry::rigid_mode_irrep<ReflectionY>(j) == in_y[j]);
   for (int j = 0; j < 6; ++j) CHECK(symmetry::rigid_mode_irrep<symmetry::Trivial>(j) == 0);
 }
@@ -228,9 +252,9 @@ TEST_CASE("Rigid modes of a doubly symmetric body: heave ee, surge and pitch oe,
 TEST_CASE("Conditions on the mirror planes: even character natural, odd character phi = 0",
           "[symmetry][property]")
 {
+  using mesh::BoundaryKind;
   using symmetry::PlaneCondition;
   using symmetry::TwoPlanes;
-  using mesh::BoundaryKind;
   const auto natural = PlaneCondition::natural, dirichlet = PlaneCondition::dirichlet;
   CHECK(symmetry::plane_condition<TwoPlanes>(TwoPlanes::ee, BoundaryKind::symmetry_x) == natural);
   CHECK(symmetry::plane_condition<TwoPlanes>(TwoPlanes::ee, BoundaryKind::symmetry_y) == natural);
@@ -240,9 +264,12 @@ TEST_CASE("Conditions on the mirror planes: even character natural, odd characte
   CHECK(symmetry::plane_condition<TwoPlanes>(TwoPlanes::eo, BoundaryKind::symmetry_y) == dirichlet);
   CHECK(symmetry::plane_condition<TwoPlanes>(TwoPlanes::oo, BoundaryKind::symmetry_x) == dirichlet);
   CHECK(symmetry::plane_condition<TwoPlanes>(TwoPlanes::oo, BoundaryKind::symmetry_y) == dirichlet);
-  CHECK(symmetry::plane_condition<symmetry::ReflectionX>(symmetry::ReflectionX::even, 0) == natural);
-  CHECK(symmetry::plane_condition<symmetry::ReflectionX>(symmetry::ReflectionX::odd, 0) == dirichlet);
-  CHECK(symmetry::plane_condition<symmetry::ReflectionY>(symmetry::ReflectionY::odd, BoundaryKind::symmetry_y) == dirichlet);
+  CHECK(symmetry::plane_condition<symmetry::ReflectionX>(symmetry::ReflectionX::even, 0) ==
+        natural);
+  CHECK(symmetry::plane_condition<symmetry::ReflectionX>(symmetry::ReflectionX::odd, 0) ==
+        dirichlet);
+  CHECK(symmetry::plane_condition<symmetry::ReflectionY>(symmetry::ReflectionY::odd,
+                                                         BoundaryKind::symmetry_y) == dirichlet);
   CHECK(symmetry::has_mirror<TwoPlanes>(0));
   CHECK(symmetry::has_mirror<TwoPlanes>(1));
   CHECK(symmetry::has_mirror<symmetry::ReflectionX>(0));
@@ -311,10 +338,12 @@ void check_twin_combinations(const std::vector<Point3>& reference_points, const 
     for (int j = 0; j < 6; ++j) {
       const auto c = symmetry::twin_combination(perm, chi, 0, j);
       for (const auto& p : points) {
-        const double projected = symmetry::project<G>(chi, [&](const Point3& y) { return velocity(0, j, y); }, p.x);
+        const double projected = symmetry::project<G>(
+            chi, [&](const Point3& y) { return velocity(0, j, y); }, p.x);
         double combined = 0;
         for (int b = 0; b < perm.n_bodies(); ++b) combined += c[b] * velocity(b, j, p.x);
-        INFO("irrep " << G::irrep_names[chi] << ", mode " << j << ", point (" << p.x[0] << ", " << p.x[1] << ", " << p.x[2] << ")");
+        INFO("irrep " << G::irrep_names[chi] << ", mode " << j << ", point (" << p.x[0] << ", "
+                      << p.x[1] << ", " << p.x[2] << ")");
         CHECK(combined == Approx(projected).margin(1e-14));
       }
     }
@@ -322,8 +351,10 @@ void check_twin_combinations(const std::vector<Point3>& reference_points, const 
 
 }  // namespace
 
-TEST_CASE("Mirror twins: the combinations b0 +- b1 are the projections of the modes, pseudo-vectors included",
-          "[symmetry][property]")
+TEST_CASE(
+    "Mirror twins: the combinations b0 +- b1 are the projections of the modes, pseudo-vectors "
+    "included",
+    "[symmetry][property]")
 {
   using symmetry::ReflectionX;
   // A catamaran: hulls at x = ∓1 mapped onto each other by σ_x.
@@ -345,8 +376,8 @@ TEST_CASE("Mirror twins: the combinations b0 +- b1 are the projections of the mo
   const auto sway_ee = symmetry::twin_combination(perm2, symmetry::TwoPlanes::ee, 0, 1);
   CHECK(sway_ee == std::vector<double>{0.0, 0.0});  // sway is odd in y: no part in ee
   // Four bodies, one per quadrant, all exchanged by TwoPlanes; one symmetric body alone.
-  check_twin_combinations<symmetry::TwoPlanes>({{1.0, 2.0, 0.0}, {-1.0, 2.0, 0.0}, {1.0, -2.0, 0.0}, {-1.0, -2.0, 0.0}},
-                                               {1.0, 2.0, 0.0});
+  check_twin_combinations<symmetry::TwoPlanes>(
+      {{1.0, 2.0, 0.0}, {-1.0, 2.0, 0.0}, {1.0, -2.0, 0.0}, {-1.0, -2.0, 0.0}}, {1.0, 2.0, 0.0});
   check_twin_combinations<symmetry::TwoPlanes>({{0.0, 0.0, 0.0}}, {0.0, 0.0, 0.0});
   check_twin_combinations<symmetry::ReflectionY>({{0.5, 0.0, 0.0}}, {0.5, 0.0, 0.0});
 }
@@ -356,7 +387,8 @@ TEST_CASE("Symmetry errors name the irrep, the plane or the body", "[symmetry][e
   using symmetry::ReflectionX;
   CHECK_THROWS_WITH(symmetry::plane_condition<ReflectionX>(0, 1), Catch::Contains("not a mirror"));
   CHECK_THROWS_WITH(symmetry::plane_condition<ReflectionX>(2, 0), Catch::Contains("irrep 2"));
-  CHECK_THROWS_WITH(symmetry::plane_condition<ReflectionX>(0, mesh::BoundaryKind::body), Catch::Contains("body"));
+  CHECK_THROWS_WITH(symmetry::plane_condition<ReflectionX>(0, mesh::BoundaryKind::body),
+                    Catch::Contains("body"));
   CHECK_THROWS_WITH(symmetry::body_permutation<ReflectionX>({{-1.0, 0.0, 0.0}, {1.2, 0.0, 0.0}}),
                     Catch::Contains("reference point of body 0"));
   symmetry::BodyPermutation<ReflectionX> bad;

@@ -67,9 +67,11 @@ namespace detail {
 
 /// Which group elements fix each collocation point (to 1e-9 of its element's size).
 template <symmetry::SymmetryGroup G, class F>
-std::vector<std::array<bool, static_cast<std::size_t>(G::order)>> fixed_collocation_points(const BoundarySurface<F>& s)
+std::vector<std::array<bool, static_cast<std::size_t>(G::order)>> fixed_collocation_points(
+    const BoundarySurface<F>& s)
 {
-  std::vector<std::array<bool, static_cast<std::size_t>(G::order)>> fixed(static_cast<std::size_t>(s.n_flux()));
+  std::vector<std::array<bool, static_cast<std::size_t>(G::order)>> fixed(
+      static_cast<std::size_t>(s.n_flux()));
   for (int i = 0; i < s.n_flux(); ++i) {
     const auto& c = s.collocation[static_cast<std::size_t>(i)];
     const auto x = s.element_nodes(c.element);
@@ -90,14 +92,17 @@ template <symmetry::SymmetryGroup G, class F>
 void check_fundamental(const BoundarySurface<F>& s, const char* function)
 {
   double scale = 0;
-  for (const auto& p : s.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (const auto& p : s.nodes)
+    scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   for (int axis = 0; axis < 2; ++axis) {
     if (!symmetry::has_mirror<G>(axis)) continue;
     for (int j = 0; j < s.n_potential(); ++j)
       CFEBI_REQUIRE(s.nodes[static_cast<std::size_t>(j)][axis] >= -1e-12 * scale,
-                    function << ": surface node " << j << " has " << "xy"[axis] << " = " << s.nodes[static_cast<std::size_t>(j)][axis]
-                             << " < 0: the surface must be the fundamental part (" << "xy"[axis]
-                             << " >= 0) of a surface symmetric about " << "xy"[axis] << " = 0");
+                    function << ": surface node " << j << " has "
+                             << "xy"[axis] << " = " << s.nodes[static_cast<std::size_t>(j)][axis]
+                             << " < 0: the surface must be the fundamental part ("
+                             << "xy"[axis] << " >= 0) of a surface symmetric about "
+                             << "xy"[axis] << " = 0");
   }
 }
 
@@ -112,7 +117,8 @@ struct ImagePoints {
   RowPoint operator()(const BoundarySurface<F>& s, int i) const
   {
     const Point3& p = s.collocation[static_cast<std::size_t>(i)].x;
-    if ((*fixed)[static_cast<std::size_t>(i)][static_cast<std::size_t>(g)]) return {p, true, skip_fixed};
+    if ((*fixed)[static_cast<std::size_t>(i)][static_cast<std::size_t>(g)])
+      return {p, true, skip_fixed};
     return {G::elements[static_cast<std::size_t>(g)].apply(p), false, false};
   }
 };
@@ -122,7 +128,8 @@ struct ImagePoints {
 /// Integrates the singular part S over the fundamental surface at every collocation point and at
 /// its images: everything of the irreps' operators that does not change with the frequency.
 template <symmetry::SymmetryGroup G, int SmoothPoints = 4, class F>
-SymmetrizedStaticOperators<G, F> symmetrized_static_operators(const BoundarySurface<F>& s, const SingularModel& model)
+SymmetrizedStaticOperators<G, F> symmetrized_static_operators(const BoundarySurface<F>& s,
+                                                              const SingularModel& model)
 {
   detail::check_fundamental<G>(s, "symmetrized_static_operators");
   SymmetrizedStaticOperators<G, F> op;
@@ -137,8 +144,8 @@ SymmetrizedStaticOperators<G, F> symmetrized_static_operators(const BoundarySurf
     im.V_log = Eigen::MatrixXd::Zero(nq, nq);
     detail::singular_rows(
         s, model,
-        [&](int i, const Eigen::RowVectorXd& u_rankine, const Eigen::RowVectorXd& u_log, const Eigen::RowVectorXd& v_rankine,
-            const Eigen::RowVectorXd& v_log) {
+        [&](int i, const Eigen::RowVectorXd& u_rankine, const Eigen::RowVectorXd& u_log,
+            const Eigen::RowVectorXd& v_rankine, const Eigen::RowVectorXd& v_log) {
           im.U_rankine.row(i) = u_rankine;
           im.U_log.row(i) = u_log;
           im.V_rankine.row(i) = v_rankine;
@@ -161,15 +168,19 @@ SymmetrizedStaticOperators<G, F> symmetrized_static_operators(const BoundarySurf
 /// every irrep with its character.
 template <symmetry::SymmetryGroup G, class F, class Green>
 std::array<FrequencyOperators, static_cast<std::size_t>(G::order)> symmetrized_frequency_operators(
-    const BoundarySurface<F>& s, const SymmetrizedStaticOperators<G, F>& op, const Green& green, double nu)
+    const BoundarySurface<F>& s, const SymmetrizedStaticOperators<G, F>& op, const Green& green,
+    double nu)
 {
-  static_assert(green::GreenFunction<Green>, "symmetrized_frequency_operators: Green must model GreenFunction");
+  static_assert(green::GreenFunction<Green>,
+                "symmetrized_frequency_operators: Green must model GreenFunction");
   const int nq = s.n_flux(), np = s.n_potential();
-  CFEBI_REQUIRE(op.direct.shape_weight_flux.rows() == nq && op.direct.shape_weight_potential.rows() == np &&
-                    static_cast<int>(op.fixed.size()) == nq,
-                "symmetrized_frequency_operators: the static operators (" << op.direct.shape_weight_flux.rows() << " flux, "
-                    << op.direct.shape_weight_potential.rows() << " potential unknowns) belong to another surface (" << nq
-                    << ", " << np << ")");
+  CFEBI_REQUIRE(
+      op.direct.shape_weight_flux.rows() == nq && op.direct.shape_weight_potential.rows() == np &&
+          static_cast<int>(op.fixed.size()) == nq,
+      "symmetrized_frequency_operators: the static operators ("
+          << op.direct.shape_weight_flux.rows() << " flux, "
+          << op.direct.shape_weight_potential.rows()
+          << " potential unknowns) belong to another surface (" << nq << ", " << np << ")");
   const double c = op.direct.model.logarithm ? -2.0 * nu : 0.0;
   std::array<FrequencyOperators, static_cast<std::size_t>(G::order)> out;
   for (auto& f : out) {
@@ -190,9 +201,11 @@ std::array<FrequencyOperators, static_cast<std::size_t>(G::order)> symmetrized_f
         s, op.direct, green, c,
         [&](int i0, int nb, const Eigen::MatrixXd& v, const Eigen::MatrixXd& u) {
           for (int j = 0; j < nq; ++j)
-            for (int b = 0; b < nb; ++b) AV(i0 + b, j) += std::complex<double>(v(j, 2 * b), v(j, 2 * b + 1));
+            for (int b = 0; b < nb; ++b)
+              AV(i0 + b, j) += std::complex<double>(v(j, 2 * b), v(j, 2 * b + 1));
           for (int j = 0; j < np; ++j)
-            for (int b = 0; b < nb; ++b) AU(i0 + b, j) += std::complex<double>(u(j, 2 * b), u(j, 2 * b + 1));
+            for (int b = 0; b < nb; ++b)
+              AU(i0 + b, j) += std::complex<double>(u(j, 2 * b), u(j, 2 * b + 1));
         },
         detail::ImagePoints<G>{g, &op.fixed, false});
     for (int chi = 0; chi < G::order; ++chi) {
@@ -213,23 +226,27 @@ struct ActiveUnknowns {
 template <symmetry::SymmetryGroup G, class F>
 ActiveUnknowns active_unknowns(const BoundarySurface<F>& s, int irrep)
 {
-  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "active_unknowns: irrep " << irrep << " is not in [0, " << G::order << ")");
+  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order,
+                "active_unknowns: irrep " << irrep << " is not in [0, " << G::order << ")");
   ActiveUnknowns a;
   const auto fixed = detail::fixed_collocation_points<G>(s);
   for (int i = 0; i < s.n_flux(); ++i) {
     bool active = true;
     for (int g = 0; g < G::order; ++g)
-      active = active && !(fixed[static_cast<std::size_t>(i)][static_cast<std::size_t>(g)] && symmetry::character<G>(irrep, g) < 0);
+      active = active && !(fixed[static_cast<std::size_t>(i)][static_cast<std::size_t>(g)] &&
+                           symmetry::character<G>(irrep, g) < 0);
     if (active) a.flux.push_back(i);
   }
   double scale = 0;
-  for (const auto& p : s.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (const auto& p : s.nodes)
+    scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   for (int j = 0; j < s.n_potential(); ++j) {
     bool active = true;
     for (int g = 0; g < G::order; ++g) {
       const Point3& x = s.nodes[static_cast<std::size_t>(j)];
       const Point3 y = G::elements[static_cast<std::size_t>(g)].apply(x);
-      const bool on_mirror = std::abs(y[0] - x[0]) <= 1e-12 * scale && std::abs(y[1] - x[1]) <= 1e-12 * scale;
+      const bool on_mirror =
+          std::abs(y[0] - x[0]) <= 1e-12 * scale && std::abs(y[1] - x[1]) <= 1e-12 * scale;
       active = active && !(on_mirror && symmetry::character<G>(irrep, g) < 0);
     }
     if (active) a.potential.push_back(j);
@@ -241,31 +258,40 @@ ActiveUnknowns active_unknowns(const BoundarySurface<F>& s, int irrep)
 /// fundamental surface): V_χ⁻¹ U_χ on the active unknowns, zero rows for the flux unknowns and
 /// zero columns for the potential unknowns that vanish by parity.
 template <symmetry::SymmetryGroup G, class F>
-Eigen::MatrixXcd symmetrized_dirichlet_to_neumann(const BoundarySurface<F>& s, const FrequencyOperators& f, int irrep)
+Eigen::MatrixXcd symmetrized_dirichlet_to_neumann(const BoundarySurface<F>& s,
+                                                  const FrequencyOperators& f, int irrep)
 {
   CFEBI_REQUIRE(f.V.rows() == s.n_flux() && f.U.cols() == s.n_potential(),
-                "symmetrized_dirichlet_to_neumann: operators of size " << f.V.rows() << " × " << f.U.cols()
-                    << " for a surface with " << s.n_flux() << " flux and " << s.n_potential() << " potential unknowns");
+                "symmetrized_dirichlet_to_neumann: operators of size "
+                    << f.V.rows() << " × " << f.U.cols() << " for a surface with " << s.n_flux()
+                    << " flux and " << s.n_potential() << " potential unknowns");
   const auto a = active_unknowns<G>(s, irrep);
-  const auto nf = static_cast<Eigen::Index>(a.flux.size()), npa = static_cast<Eigen::Index>(a.potential.size());
+  const auto nf = static_cast<Eigen::Index>(a.flux.size()),
+             npa = static_cast<Eigen::Index>(a.potential.size());
   Eigen::MatrixXcd V(nf, nf), U(nf, npa);
   for (Eigen::Index r = 0; r < nf; ++r) {
-    for (Eigen::Index k = 0; k < nf; ++k) V(r, k) = f.V(a.flux[static_cast<std::size_t>(r)], a.flux[static_cast<std::size_t>(k)]);
-    for (Eigen::Index k = 0; k < npa; ++k) U(r, k) = f.U(a.flux[static_cast<std::size_t>(r)], a.potential[static_cast<std::size_t>(k)]);
+    for (Eigen::Index k = 0; k < nf; ++k)
+      V(r, k) = f.V(a.flux[static_cast<std::size_t>(r)], a.flux[static_cast<std::size_t>(k)]);
+    for (Eigen::Index k = 0; k < npa; ++k)
+      U(r, k) = f.U(a.flux[static_cast<std::size_t>(r)], a.potential[static_cast<std::size_t>(k)]);
   }
   const Eigen::MatrixXcd d = Eigen::PartialPivLU<Eigen::MatrixXcd>(V).solve(U);
   Eigen::MatrixXcd D = Eigen::MatrixXcd::Zero(s.n_flux(), s.n_potential());
   for (Eigen::Index r = 0; r < nf; ++r)
-    for (Eigen::Index k = 0; k < npa; ++k) D(a.flux[static_cast<std::size_t>(r)], a.potential[static_cast<std::size_t>(k)]) = d(r, k);
+    for (Eigen::Index k = 0; k < npa; ++k)
+      D(a.flux[static_cast<std::size_t>(r)], a.potential[static_cast<std::size_t>(k)]) = d(r, k);
   return D;
 }
 
-/// The box face onto which g maps face f (x_min ↔ x_max when s_x = −1, y_min ↔ y_max when s_y = −1).
+/// The box face onto which g maps face f (x_min ↔ x_max when s_x = −1, y_min ↔ y_max when s_y =
+/// −1).
 constexpr mesh::BoxFace mirror_face(const symmetry::Operation& g, mesh::BoxFace f)
 {
   using mesh::BoxFace;
-  if (g.sx < 0 && (f == BoxFace::x_min || f == BoxFace::x_max)) return f == BoxFace::x_min ? BoxFace::x_max : BoxFace::x_min;
-  if (g.sy < 0 && (f == BoxFace::y_min || f == BoxFace::y_max)) return f == BoxFace::y_min ? BoxFace::y_max : BoxFace::y_min;
+  if (g.sx < 0 && (f == BoxFace::x_min || f == BoxFace::x_max))
+    return f == BoxFace::x_min ? BoxFace::x_max : BoxFace::x_min;
+  if (g.sy < 0 && (f == BoxFace::y_min || f == BoxFace::y_max))
+    return f == BoxFace::y_min ? BoxFace::y_max : BoxFace::y_min;
   return f;
 }
 
@@ -285,7 +311,8 @@ struct MirrorCompletion {
 /// mirror-symmetric, so the full operators commute with G. Box ids map through `boxes`
 /// (π_g of symmetry::BodyPermutation, for mirror twins) or, if it is empty, onto themselves.
 template <symmetry::SymmetryGroup G, class F>
-MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s, const symmetry::BodyPermutation<G>& boxes = {})
+MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s,
+                                         const symmetry::BodyPermutation<G>& boxes = {})
 {
   detail::check_fundamental<G>(s, "mirror_completion");
   // σ: reference_nodes[σ(a)] = reference_nodes[a] with its coordinates swapped
@@ -293,13 +320,19 @@ MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s, const symm
   for (int a = 0; a < F::n_nodes; ++a) {
     swap[a] = -1;
     for (int b = 0; b < F::n_nodes; ++b)
-      if (F::reference_nodes[b][0] == F::reference_nodes[a][1] && F::reference_nodes[b][1] == F::reference_nodes[a][0]) swap[a] = b;
-    CFEBI_REQUIRE(swap[a] >= 0, "mirror_completion: the face element has no node at the swapped reference point of node " << a);
+      if (F::reference_nodes[b][0] == F::reference_nodes[a][1] &&
+          F::reference_nodes[b][1] == F::reference_nodes[a][0])
+        swap[a] = b;
+    CFEBI_REQUIRE(
+        swap[a] >= 0,
+        "mirror_completion: the face element has no node at the swapped reference point of node "
+            << a);
   }
   MirrorCompletion<G, F> m;
   auto& full = m.surface;
   double scale = 0;
-  for (const auto& p : s.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  for (const auto& p : s.nodes)
+    scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
   detail::PointIndex index(1e-9 * scale);
   for (int g = 0; g < G::order; ++g) {
     const auto op = G::elements[static_cast<std::size_t>(g)];
@@ -307,8 +340,10 @@ MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s, const symm
     for (int j = 0; j < s.n_potential(); ++j) {
       const int before = full.n_potential();
       const int k = index.find_or_add(op.apply(s.nodes[static_cast<std::size_t>(j)]), full.nodes);
-      if (k == before) full.mesh_node.push_back(g == 0 ? s.mesh_node[static_cast<std::size_t>(j)] : -1);
-      CFEBI_REQUIRE(g != 0 || k == j, "mirror_completion: surface nodes " << k << " and " << j << " coincide");
+      if (k == before)
+        full.mesh_node.push_back(g == 0 ? s.mesh_node[static_cast<std::size_t>(j)] : -1);
+      CFEBI_REQUIRE(g != 0 || k == j,
+                    "mirror_completion: surface nodes " << k << " and " << j << " coincide");
       pm.push_back(k);
     }
   }
@@ -323,19 +358,26 @@ MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s, const symm
     fm.assign(static_cast<std::size_t>(s.n_flux()), -1);
     for (int e = 0; e < ne; ++e) {
       std::array<int, F::n_nodes> conn{};
-      const int box = boxes.n_bodies() > 0 ? boxes.image[static_cast<std::size_t>(g)][static_cast<std::size_t>(s.element_box[static_cast<std::size_t>(e)])]
-                                           : s.element_box[static_cast<std::size_t>(e)];
+      const int box =
+          boxes.n_bodies() > 0
+              ? boxes.image[static_cast<std::size_t>(g)]
+                           [static_cast<std::size_t>(s.element_box[static_cast<std::size_t>(e)])]
+              : s.element_box[static_cast<std::size_t>(e)];
       const auto face = mirror_face(op, s.element_face[static_cast<std::size_t>(e)]);
       const int image_element = g * ne + e;
       for (int a = 0; a < F::n_nodes; ++a) {
         const int a0 = reversed ? swap[a] : a;  // the fundamental local node imaged to local node a
         conn[a] = pm[static_cast<std::size_t>(s.elements[static_cast<std::size_t>(e)][a0])];
         const int i = s.element_flux[static_cast<std::size_t>(e)][a0];
-        const auto [it, added] = flux_index.try_emplace({box, static_cast<int>(face), conn[a]}, full.n_flux());
+        const auto [it, added] =
+            flux_index.try_emplace({box, static_cast<int>(face), conn[a]}, full.n_flux());
         if (added) {
           const auto& c = s.collocation[static_cast<std::size_t>(i)];
-          CFEBI_REQUIRE(g != 0 || it->second == i, "mirror_completion: the fundamental flux unknowns are not numbered by (box, face, node)");
-          const std::array<double, 2> ref = reversed ? std::array<double, 2>{c.reference[1], c.reference[0]} : c.reference;
+          CFEBI_REQUIRE(g != 0 || it->second == i,
+                        "mirror_completion: the fundamental flux unknowns are not numbered by "
+                        "(box, face, node)");
+          const std::array<double, 2> ref =
+              reversed ? std::array<double, 2>{c.reference[1], c.reference[0]} : c.reference;
           full.collocation.push_back({op.apply(c.x), g * ne + c.element, ref});
         }
         fm[static_cast<std::size_t>(i)] = it->second;
@@ -353,39 +395,44 @@ MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s, const symm
 /// whose fundamental part is `x`: full[map[g][j]] = χ(g) x[j]. Entries fixed by an element on which
 /// χ is odd must be zero in x (active_unknowns); they are written as χ(g) x[j] by every g.
 template <symmetry::SymmetryGroup G>
-Eigen::VectorXcd extend(const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map, int n_full, int irrep,
-                        const Eigen::VectorXcd& x)
+Eigen::VectorXcd extend(const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map,
+                        int n_full, int irrep, const Eigen::VectorXcd& x)
 {
   CFEBI_REQUIRE(static_cast<Eigen::Index>(map[0].size()) == x.size(),
                 "extend: " << x.size() << " fundamental values for a map of " << map[0].size());
   Eigen::VectorXcd full = Eigen::VectorXcd::Zero(n_full);
   for (int g = G::order - 1; g >= 0; --g)  // the identity last: fixed entries keep x[j]
     for (std::size_t j = 0; j < map[0].size(); ++j)
-      full(map[static_cast<std::size_t>(g)][j]) = static_cast<double>(symmetry::character<G>(irrep, g)) * x(static_cast<Eigen::Index>(j));
+      full(map[static_cast<std::size_t>(g)][j]) =
+          static_cast<double>(symmetry::character<G>(irrep, g)) * x(static_cast<Eigen::Index>(j));
   return full;
 }
 
 /// The fundamental part of the projection P_χ of a full vector:
 /// x[j] = (1/|G|) Σ_g χ(g) full[map[g][j]].
 template <symmetry::SymmetryGroup G>
-Eigen::VectorXcd project(const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map, int irrep,
-                         const Eigen::VectorXcd& full)
+Eigen::VectorXcd project(
+    const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map, int irrep,
+    const Eigen::VectorXcd& full)
 {
   Eigen::VectorXcd x = Eigen::VectorXcd::Zero(static_cast<Eigen::Index>(map[0].size()));
   for (int g = 0; g < G::order; ++g)
     for (std::size_t j = 0; j < map[0].size(); ++j)
-      x(static_cast<Eigen::Index>(j)) += static_cast<double>(symmetry::character<G>(irrep, g)) * full(map[static_cast<std::size_t>(g)][j]);
+      x(static_cast<Eigen::Index>(j)) += static_cast<double>(symmetry::character<G>(irrep, g)) *
+                                         full(map[static_cast<std::size_t>(g)][j]);
   return x / static_cast<double>(G::order);
 }
 
 /// The inverse combination: the full vector φ with φ(g x_j) = Σ_χ χ(g) φ_χ(x_j), from the
 /// irreps' fundamental solutions parts[χ].
 template <symmetry::SymmetryGroup G>
-Eigen::VectorXcd recombine(const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map, int n_full,
-                           const std::array<Eigen::VectorXcd, static_cast<std::size_t>(G::order)>& parts)
+Eigen::VectorXcd recombine(
+    const std::array<std::vector<int>, static_cast<std::size_t>(G::order)>& map, int n_full,
+    const std::array<Eigen::VectorXcd, static_cast<std::size_t>(G::order)>& parts)
 {
   Eigen::VectorXcd full = Eigen::VectorXcd::Zero(n_full);
-  for (int chi = 0; chi < G::order; ++chi) full += extend<G>(map, n_full, chi, parts[static_cast<std::size_t>(chi)]);
+  for (int chi = 0; chi < G::order; ++chi)
+    full += extend<G>(map, n_full, chi, parts[static_cast<std::size_t>(chi)]);
   return full;
 }
 

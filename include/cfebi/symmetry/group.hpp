@@ -52,7 +52,10 @@ struct Operation {
     const double d = determinant();
     return {d * sx * theta[0], d * sy * theta[1], d * theta[2]};
   }
-  friend constexpr Operation operator*(const Operation& a, const Operation& b) { return {a.sx * b.sx, a.sy * b.sy}; }
+  friend constexpr Operation operator*(const Operation& a, const Operation& b)
+  {
+    return {a.sx * b.sx, a.sy * b.sy};
+  }
   friend constexpr bool operator==(const Operation&, const Operation&) = default;
 };
 
@@ -81,14 +84,17 @@ constexpr bool valid_tables()
   }
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < i; ++j)
-      if (G::elements[static_cast<std::size_t>(i)] == G::elements[static_cast<std::size_t>(j)]) return false;
+      if (G::elements[static_cast<std::size_t>(i)] == G::elements[static_cast<std::size_t>(j)])
+        return false;
   for (const auto& chi : G::characters) {
     for (int g = 0; g < n; ++g) {
       const int c = chi[static_cast<std::size_t>(g)];
       if (c != 1 && c != -1) return false;
       for (int h = 0; h < n; ++h) {
-        const int gh = find<G>(G::elements[static_cast<std::size_t>(g)] * G::elements[static_cast<std::size_t>(h)]);
-        if (chi[static_cast<std::size_t>(gh)] != c * chi[static_cast<std::size_t>(h)]) return false;  // homomorphism
+        const int gh = find<G>(G::elements[static_cast<std::size_t>(g)] *
+                               G::elements[static_cast<std::size_t>(h)]);
+        if (chi[static_cast<std::size_t>(gh)] != c * chi[static_cast<std::size_t>(h)])
+          return false;  // homomorphism
       }
     }
   }
@@ -109,14 +115,25 @@ constexpr bool valid_tables()
 
 /// A symmetry group of the coupled method (see the file comment for the members).
 template <class G>
-concept SymmetryGroup = requires {
-  { G::order } -> std::convertible_to<int>;
-  { G::elements[0] } -> std::convertible_to<Operation>;
-  { G::characters[0][0] } -> std::convertible_to<int>;
-  { G::irrep_names[0] } -> std::convertible_to<std::string_view>;
-} && (std::tuple_size_v<std::decay_t<decltype(G::elements)>> == static_cast<std::size_t>(G::order)) &&
-                        (std::tuple_size_v<std::decay_t<decltype(G::characters)>> == static_cast<std::size_t>(G::order)) &&
-                        detail::valid_tables<G>();
+concept SymmetryGroup = requires
+{
+  {
+    G::order
+    } -> std::convertible_to<int>;
+  {
+    G::elements[0]
+    } -> std::convertible_to<Operation>;
+  {
+    G::characters[0][0]
+    } -> std::convertible_to<int>;
+  {
+    G::irrep_names[0]
+    } -> std::convertible_to<std::string_view>;
+}
+&&(std::tuple_size_v<std::decay_t<decltype(G::elements)>> == static_cast<std::size_t>(G::order)) &&
+    (std::tuple_size_v<std::decay_t<decltype(G::characters)>> ==
+     static_cast<std::size_t>(G::order)) &&
+    detail::valid_tables<G>();
 
 /// The trivial group {e}: no symmetry, one irrep.
 struct Trivial {
@@ -160,10 +177,14 @@ enum class PlaneCondition {
 template <SymmetryGroup G>
 PlaneCondition plane_condition(int irrep, int axis)
 {
-  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::plane_condition: irrep " << irrep << " is not in [0, " << G::order << ")");
-  CFEBI_REQUIRE(axis == 0 || axis == 1, "symmetry::plane_condition: axis " << axis << " is neither 0 (x = 0) nor 1 (y = 0)");
+  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::plane_condition: irrep "
+                                                    << irrep << " is not in [0, " << G::order
+                                                    << ")");
+  CFEBI_REQUIRE(axis == 0 || axis == 1, "symmetry::plane_condition: axis "
+                                            << axis << " is neither 0 (x = 0) nor 1 (y = 0)");
   const int g = element_index<G>(axis == 0 ? Operation{-1, 1} : Operation{1, -1});
-  CFEBI_REQUIRE(g >= 0, "symmetry::plane_condition: the plane " << (axis == 0 ? "x" : "y") << " = 0 is not a mirror of the group");
+  CFEBI_REQUIRE(g >= 0, "symmetry::plane_condition: the plane "
+                            << (axis == 0 ? "x" : "y") << " = 0 is not a mirror of the group");
   return character<G>(irrep, g) > 0 ? PlaneCondition::natural : PlaneCondition::dirichlet;
 }
 
@@ -172,7 +193,8 @@ template <SymmetryGroup G>
 PlaneCondition plane_condition(int irrep, mesh::BoundaryKind plane)
 {
   CFEBI_REQUIRE(plane == mesh::BoundaryKind::symmetry_x || plane == mesh::BoundaryKind::symmetry_y,
-                "symmetry::plane_condition: boundary kind " << mesh::to_string(plane) << " is not a symmetry plane");
+                "symmetry::plane_condition: boundary kind " << mesh::to_string(plane)
+                                                            << " is not a symmetry plane");
   return plane_condition<G>(irrep, plane == mesh::BoundaryKind::symmetry_x ? 0 : 1);
 }
 
@@ -182,10 +204,14 @@ PlaneCondition plane_condition(int irrep, mesh::BoundaryKind plane)
 template <SymmetryGroup G, class Mesh>
 std::vector<int> dirichlet_nodes(const Mesh& m, int irrep)
 {
-  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::dirichlet_nodes: irrep " << irrep << " is not in [0, " << G::order << ")");
+  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::dirichlet_nodes: irrep "
+                                                    << irrep << " is not in [0, " << G::order
+                                                    << ")");
   std::vector<char> on(static_cast<std::size_t>(m.n_nodes()), 0);
   for (const auto& f : m.boundary_faces) {
-    if (f.tag.kind != mesh::BoundaryKind::symmetry_x && f.tag.kind != mesh::BoundaryKind::symmetry_y) continue;
+    if (f.tag.kind != mesh::BoundaryKind::symmetry_x &&
+        f.tag.kind != mesh::BoundaryKind::symmetry_y)
+      continue;
     if (plane_condition<G>(irrep, f.tag.kind) != PlaneCondition::dirichlet) continue;
     for (int node : m.face_nodes(f)) on[static_cast<std::size_t>(node)] = 1;
   }
@@ -202,7 +228,9 @@ auto project(int irrep, const Function& f, const Point3& x)
 {
   using Value = decltype(f(x));
   Value sum{};
-  for (int g = 0; g < G::order; ++g) sum += static_cast<double>(character<G>(irrep, g)) * f(G::elements[static_cast<std::size_t>(g)].apply(x));
+  for (int g = 0; g < G::order; ++g)
+    sum += static_cast<double>(character<G>(irrep, g)) *
+           f(G::elements[static_cast<std::size_t>(g)].apply(x));
   return sum / static_cast<double>(G::order);
 }
 
@@ -211,7 +239,8 @@ auto project(int irrep, const Function& f, const Point3& x)
 /// P_χ f(x, n) = (1/|G|) Σ_g χ(g) ∇ψ(g x) · (g n). `gradient(x)` returns ∇ψ (three real or complex
 /// components). The result is of type χ: P_χ f(g x, g n) = χ(g) P_χ f(x, n).
 template <SymmetryGroup G, class Gradient>
-auto project_normal_derivative(int irrep, const Gradient& gradient, const Point3& x, const Point3& n)
+auto project_normal_derivative(int irrep, const Gradient& gradient, const Point3& x,
+                               const Point3& n)
 {
   using Value = std::decay_t<decltype(gradient(x)[0])>;
   Value sum{};
@@ -219,7 +248,8 @@ auto project_normal_derivative(int irrep, const Gradient& gradient, const Point3
     const Operation op = G::elements[static_cast<std::size_t>(g)];
     const auto d = gradient(op.apply(x));
     const Point3 gn = op.apply(n);
-    sum += static_cast<double>(character<G>(irrep, g)) * (d[0] * gn[0] + d[1] * gn[1] + d[2] * gn[2]);
+    sum +=
+        static_cast<double>(character<G>(irrep, g)) * (d[0] * gn[0] + d[1] * gn[1] + d[2] * gn[2]);
   }
   return sum / static_cast<double>(G::order);
 }
@@ -249,10 +279,12 @@ constexpr int rigid_mode_irrep(int mode)
   for (int chi = 0; chi < G::order; ++chi) {
     bool match = true;
     for (int g = 0; g < G::order; ++g)
-      match = match && character<G>(chi, g) == rigid_mode_sign(G::elements[static_cast<std::size_t>(g)], mode);
+      match = match && character<G>(chi, g) ==
+                           rigid_mode_sign(G::elements[static_cast<std::size_t>(g)], mode);
     if (match) return chi;
   }
-  return -1;  // unreachable for cfebi's groups: every sign pattern of a reflection group is a character
+  return -1;  // unreachable for cfebi's groups: every sign pattern of a reflection group is a
+              // character
 }
 
 /// For each group element g, the body π_g(b) onto which g maps body b (mirror twins); a body on
@@ -271,24 +303,30 @@ void check(const BodyPermutation<G>& p)
   const int n = p.n_bodies();
   for (int g = 0; g < G::order; ++g) {
     const auto& img = p.image[static_cast<std::size_t>(g)];
-    CFEBI_REQUIRE(static_cast<int>(img.size()) == n, "symmetry::check: element " << g << " maps " << img.size()
+    CFEBI_REQUIRE(static_cast<int>(img.size()) == n, "symmetry::check: element "
+                                                         << g << " maps " << img.size()
                                                          << " bodies, the identity " << n);
     std::vector<int> seen(static_cast<std::size_t>(n), 0);
     for (int b = 0; b < n; ++b) {
       const int c = img[static_cast<std::size_t>(b)];
-      CFEBI_REQUIRE(c >= 0 && c < n, "symmetry::check: element " << g << " maps body " << b << " to " << c
+      CFEBI_REQUIRE(c >= 0 && c < n, "symmetry::check: element "
+                                         << g << " maps body " << b << " to " << c
                                          << ", not a body in [0, " << n << ")");
-      CFEBI_REQUIRE(g != 0 || c == b, "symmetry::check: the identity maps body " << b << " to " << c);
+      CFEBI_REQUIRE(g != 0 || c == b,
+                    "symmetry::check: the identity maps body " << b << " to " << c);
       CFEBI_REQUIRE(++seen[static_cast<std::size_t>(c)] == 1,
                     "symmetry::check: element " << g << " maps two bodies onto body " << c);
     }
     for (int h = 0; h < G::order; ++h) {
-      const int gh = element_index<G>(G::elements[static_cast<std::size_t>(g)] * G::elements[static_cast<std::size_t>(h)]);
+      const int gh = element_index<G>(G::elements[static_cast<std::size_t>(g)] *
+                                      G::elements[static_cast<std::size_t>(h)]);
       for (int b = 0; b < n; ++b)
         CFEBI_REQUIRE(p.image[static_cast<std::size_t>(gh)][static_cast<std::size_t>(b)] ==
-                          img[static_cast<std::size_t>(p.image[static_cast<std::size_t>(h)][static_cast<std::size_t>(b)])],
-                      "symmetry::check: the permutations of elements " << g << " and " << h
-                                                                       << " do not compose to that of their product (body " << b << ")");
+                          img[static_cast<std::size_t>(
+                              p.image[static_cast<std::size_t>(h)][static_cast<std::size_t>(b)])],
+                      "symmetry::check: the permutations of elements "
+                          << g << " and " << h << " do not compose to that of their product (body "
+                          << b << ")");
     }
   }
 }
@@ -296,24 +334,29 @@ void check(const BodyPermutation<G>& p)
 /// The body permutation of G from the bodies' reference points: π_g(b) is the body whose
 /// reference point is g x_ref(b), to `tolerance` (absolute). Throws if g x_ref(b) is no body's.
 template <SymmetryGroup G>
-BodyPermutation<G> body_permutation(const std::vector<Point3>& reference_points, double tolerance = 1e-9)
+BodyPermutation<G> body_permutation(const std::vector<Point3>& reference_points,
+                                    double tolerance = 1e-9)
 {
   BodyPermutation<G> p;
   const int n = static_cast<int>(reference_points.size());
   CFEBI_REQUIRE(n >= 1, "symmetry::body_permutation: no bodies");
   for (int g = 0; g < G::order; ++g)
     for (int b = 0; b < n; ++b) {
-      const Point3 y = G::elements[static_cast<std::size_t>(g)].apply(reference_points[static_cast<std::size_t>(b)]);
+      const Point3 y = G::elements[static_cast<std::size_t>(g)].apply(
+          reference_points[static_cast<std::size_t>(b)]);
       int found = -1;
       for (int c = 0; c < n; ++c) {
         const auto& x = reference_points[static_cast<std::size_t>(c)];
-        if (std::abs(x[0] - y[0]) <= tolerance && std::abs(x[1] - y[1]) <= tolerance && std::abs(x[2] - y[2]) <= tolerance)
+        if (std::abs(x[0] - y[0]) <= tolerance && std::abs(x[1] - y[1]) <= tolerance &&
+            std::abs(x[2] - y[2]) <= tolerance)
           found = c;
       }
-      CFEBI_REQUIRE(found >= 0, "symmetry::body_permutation: element " << g << " (s_x = "
-                                    << G::elements[static_cast<std::size_t>(g)].sx << ", s_y = " << G::elements[static_cast<std::size_t>(g)].sy
-                                    << ") maps the reference point of body " << b << " to (" << y[0] << ", " << y[1] << ", " << y[2]
-                                    << "), which is no body's");
+      CFEBI_REQUIRE(found >= 0, "symmetry::body_permutation: element "
+                                    << g
+                                    << " (s_x = " << G::elements[static_cast<std::size_t>(g)].sx
+                                    << ", s_y = " << G::elements[static_cast<std::size_t>(g)].sy
+                                    << ") maps the reference point of body " << b << " to (" << y[0]
+                                    << ", " << y[1] << ", " << y[2] << "), which is no body's");
       p.image[static_cast<std::size_t>(g)].push_back(found);
     }
   check(p);
@@ -327,13 +370,20 @@ BodyPermutation<G> body_permutation(const std::vector<Point3>& reference_points,
 template <SymmetryGroup G>
 std::vector<double> twin_combination(const BodyPermutation<G>& p, int irrep, int body, int mode)
 {
-  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::twin_combination: irrep " << irrep << " is not in [0, " << G::order << ")");
-  CFEBI_REQUIRE(body >= 0 && body < p.n_bodies(), "symmetry::twin_combination: body " << body << " is not in [0, " << p.n_bodies() << ")");
-  CFEBI_REQUIRE(mode >= 0 && mode < 6, "symmetry::twin_combination: rigid mode " << mode << " is not in [0, 6)");
+  CFEBI_REQUIRE(irrep >= 0 && irrep < G::order, "symmetry::twin_combination: irrep "
+                                                    << irrep << " is not in [0, " << G::order
+                                                    << ")");
+  CFEBI_REQUIRE(body >= 0 && body < p.n_bodies(), "symmetry::twin_combination: body "
+                                                      << body << " is not in [0, " << p.n_bodies()
+                                                      << ")");
+  CFEBI_REQUIRE(mode >= 0 && mode < 6,
+                "symmetry::twin_combination: rigid mode " << mode << " is not in [0, 6)");
   std::vector<double> c(static_cast<std::size_t>(p.n_bodies()), 0.0);
   for (int g = 0; g < G::order; ++g)
-    c[static_cast<std::size_t>(p.image[static_cast<std::size_t>(g)][static_cast<std::size_t>(body)])] +=
-        character<G>(irrep, g) * rigid_mode_sign(G::elements[static_cast<std::size_t>(g)], mode) / static_cast<double>(G::order);
+    c[static_cast<std::size_t>(
+        p.image[static_cast<std::size_t>(g)][static_cast<std::size_t>(body)])] +=
+        character<G>(irrep, g) * rigid_mode_sign(G::elements[static_cast<std::size_t>(g)], mode) /
+        static_cast<double>(G::order);
   return c;
 }
 

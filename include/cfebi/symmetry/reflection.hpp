@@ -15,7 +15,8 @@ namespace cfebi::symmetry {
 /// The group {e, σ} of the mirror plane normal to `Axis` (0: x = 0, 1: y = 0).
 template <int Axis>
 struct Reflection {
-  static_assert(Axis == 0 || Axis == 1, "Reflection<Axis>: the mirror is x = 0 (Axis 0) or y = 0 (Axis 1)");
+  static_assert(Axis == 0 || Axis == 1,
+                "Reflection<Axis>: the mirror is x = 0 (Axis 0) or y = 0 (Axis 1)");
   static constexpr int axis = Axis;
   static constexpr int order = 2;
   static constexpr Operation mirror = Axis == 0 ? Operation{-1, 1} : Operation{1, -1};

@@ -15,7 +15,8 @@ namespace cfebi::symmetry {
 
 struct TwoPlanes {
   static constexpr int order = 4;
-  static constexpr std::array<Operation, 4> elements{identity, Operation{-1, 1}, Operation{1, -1}, Operation{-1, -1}};
+  static constexpr std::array<Operation, 4> elements{identity, Operation{-1, 1}, Operation{1, -1},
+                                                     Operation{-1, -1}};
   static constexpr std::array<std::array<int, 4>, 4> characters{{
       {1, 1, 1, 1},    // ee
       {1, -1, 1, -1},  // oe
