@@ -25,8 +25,12 @@
 /// irreps (project) and recombine them (recombine).
 ///
 /// Measured (tests/bie/test_symmetrized.cpp): the full operators of the mirror completion applied
-/// to vectors of type χ equal U_χ, V_χ applied to their fundamental parts to ≤ 1e-13 relative
-/// (max norm), deep and finite depth, one and two planes; the DtN maps agree to ≤ 1e-12.
+/// to vectors of type χ equal U_χ, V_χ applied to their fundamental parts to ≤ 1.5e-14 relative
+/// (max norm), and the DtN maps to ≤ 6e-14: deep and finite depth, x = 0, y = 0, both planes,
+/// lifted and seabed boxes, mirror twins. The irreps' DtN maps reproduce exact outgoing solutions
+/// of their parity with the full map's error (order ≥ 2.4). Cost: the wave part evaluates G at
+/// |G| n_flux × n_gauss pairs of the fundamental surface (≈ 1/|G| of the full surface's), and each
+/// irrep factorises a V_χ of the fundamental size (docs/theory.md, "Symmetry").
 
 #include <cfebi/bie/operators.hpp>
 #include <cfebi/bie/surface.hpp>
