@@ -4,7 +4,7 @@ cylinders in water of depth d (Spring & Monkmeyer 1974; Linton & Evans 1990, J. 
 "The interaction of waves with arrays of vertical circular cylinders"): surge and sway forces and
 the roll and pitch overturning moments on each cylinder.
 
-Conventions of cfebi (DESIGN §1, derivation in docs/theory.md "Arrays of bottom-mounted
+Conventions of cfebi (docs/theory.md (conventions), derivation in docs/theory.md "Arrays of bottom-mounted
 cylinders"): e^{-i omega t}, outgoing H_n = H_n^(1), unit-amplitude incident wave of heading beta
     phi0 = -(i g/omega) f(z) e^{i k (x cos beta + y sin beta)},  f = cosh k(z+d)/cosh kd,
 and, since the cylinders span the whole depth, phi = -(i g/omega) f(z) psi(x, y) with psi a 2-D

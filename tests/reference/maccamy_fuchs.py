@@ -2,7 +2,7 @@
 """MacCamy & Fuchs (1954): wave force and overturning moment on a bottom-mounted
 surface-piercing vertical circular cylinder (radius a, water depth d), linear theory.
 
-Conventions of cfebi (DESIGN §1): time dependence e^{-i omega t}, incident wave of unit
+Conventions of cfebi (docs/theory.md (conventions)): time dependence e^{-i omega t}, incident wave of unit
 amplitude travelling toward +x,
     phi0 = -(i g / omega) cosh k(z+d)/cosh kd  e^{i k x},  omega^2 = g k tanh kd,
 force X_1 = -i omega rho \int phi n_x dS (n into the fluid), moment about the seabed point

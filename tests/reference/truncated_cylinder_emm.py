@@ -4,7 +4,7 @@ surge, pitch) and diffraction by eigenfunction matching (Yeung 1981, Appl. Ocean
 diffraction as Garrett 1971, J. Fluid Mech. 46, 129-139). Independent of the C++ code.
 
 Geometry: radius a, draft T (bottom at z = -T), depth d, gap h = d - T. Conventions of
-DESIGN §1: e^{-iωt}, ν = ω²/g, body normal n into the fluid, p = iωρφ, F_i = -∫ p n_i dS,
+docs/theory.md (conventions): e^{-iωt}, ν = ω²/g, body normal n into the fluid, p = iωρφ, F_i = -∫ p n_i dS,
 F_ij = ω²A_ij + iωB_ij, X_i = -iωρ ∫ (φ0 + φ7) n_i dS per unit amplitude, heading β = 0,
 φ0 = -(igA/ω) cosh k(z+d)/cosh kd e^{ikx}. Rotations about (0, 0, 0) (pitch = mode 5, about +y:
 n5 = z n_x - x n_z).
@@ -444,7 +444,7 @@ def main():
                  '(tests/reference/truncated_cylinder_emm.py), N = %d exterior modes (interior N h/d).' % N_csv)
     lines.append('# Radius a, draft T, depth d; rho = g = 1 units scaled out: A_ij/(rho a^p), '
                  'B_ij/(rho omega a^p), p = 3 (11, 33), 4 (15), 5 (55); X_i/(rho g A a^q), q = 2 (1, 3), 3 (5).')
-    lines.append('# Conventions DESIGN §1: e^{-i omega t}, heading 0, phi0 = -(igA/omega) cosh k(z+d)/cosh kd e^{ikx}, '
+    lines.append('# Conventions docs/theory.md (conventions): e^{-i omega t}, heading 0, phi0 = -(igA/omega) cosh k(z+d)/cosh kd e^{ikx}, '
                  'X_i = -i omega rho int (phi0+phi7) n_i dS; modes 1 surge, 3 heave, 5 pitch about (0,0,0).')
     lines.append('# ka = k0 a, k0 tanh(k0 d) = nu = omega^2/g; nua = nu a. phase_deg = arg X in degrees. '
                  'conv = max relative change of A, B, |X| from N/2 to N (an upper bound of the error).')
