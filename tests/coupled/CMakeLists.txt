@@ -1,6 +1,7 @@
 cfebi_add_test(test_coupled SOURCES test_manufactured.cpp test_hemisphere.cpp test_diffraction.cpp test_composition.cpp)
 cfebi_add_test(test_truncated_cylinder SOURCES test_truncated_cylinder.cpp)
 cfebi_add_test(test_cylinder_array SOURCES test_cylinder_array.cpp)
+cfebi_add_test(test_truncated_cylinder_array SOURCES test_truncated_cylinder_array.cpp)
 cfebi_add_test(test_field SOURCES test_field.cpp)
 
 # Composition errors are compile errors with a sentence: a 2-D rule as CoupledSystem's volume
