@@ -142,12 +142,13 @@ Model make_model(int config, int level, double edge_grading)
   return m;
 }
 
-// The one call of the solver (its signature is changing on main: adapt here only).
-hydro::FrequencyResult solve(const hydro::CoupledSystem<element::Hex20>& system, const green::FiniteDepthGreen& g,
-                             double nu, const std::vector<double>& headings, const std::vector<mesh::Point3>& refs,
+// The one call of the solver: the frequency made once, g from it, the rigid modes of every body.
+hydro::FrequencyResult solve(const hydro::CoupledSystem<element::Hex20>& system, double nu,
+                             const std::vector<double>& headings, const std::vector<mesh::Point3>& refs,
                              const hydro::WaveConditions& water)
 {
-  return hydro::solve_frequency(system, g, nu, headings, refs, water);
+  const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
+  return hydro::solve_frequency(system, hydro::make_green<green::FiniteDepthGreen>(f), f, headings, hydro::ModeSet(refs));
 }
 
 struct Computed {
@@ -169,7 +170,7 @@ Computed compute(const Model& m, std::unique_ptr<hydro::CoupledSystem<element::H
   std::vector<double> headings;
   for (double h : headings_deg) headings.push_back(h * pi / 180);
   const hydro::WaveConditions water{1.0, 1.0, depth};
-  const auto r = solve(*system, g, nu, headings, m.reference_points, water);
+  const auto r = solve(*system, nu, headings, m.reference_points, water);
   REQUIRE(r.n_bodies() == m.n_bodies);
   const int n = n_modes * m.n_bodies;
   Computed c;
@@ -179,7 +180,7 @@ Computed compute(const Model& m, std::unique_ptr<hydro::CoupledSystem<element::H
   for (int i = 0; i < n; ++i)
     for (int j = 0; j < n; ++j) {
       c.added_mass(i, j) = r.added_mass(at(i), at(j));
-      c.damping(i, j) = r.damping(at(i), at(j)) / r.omega;
+      c.damping(i, j) = r.damping(at(i), at(j)) / r.omega();
     }
   for (std::size_t h = 0; h < headings.size(); ++h) {
     Eigen::VectorXcd x(n), xh(n);
@@ -296,8 +297,8 @@ Sweep sweep(int config, const std::vector<double>& kas, int level, double edge_g
 constexpr int default_level = 1;
 constexpr double edge_grading = 8.0;
 
-TEST_CASE("Two floating truncated cylinders, d/a = 3, spacing 4a, ka = 0.5: A, B, X against Kagemoto & Yue",
-          "[coupled][hydro][reference]")
+TEST_CASE("Two floating truncated cylinders, d/a = 3, spacing 4a, ka = 0.5: A, B, X against Kagemoto & Yue (slow)",
+          "[coupled][hydro][reference][slow]")
 {
   // ka = 0.5 (ν a = 0.453) is 70 % below the boxes' first irregular frequency (ν a = 1.516, the
   // (1, 1) mode of a box 3a × 3a × 1.5a).

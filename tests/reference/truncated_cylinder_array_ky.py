@@ -4,7 +4,7 @@ interaction theory of Kagemoto & Yue (1986, J. Fluid Mech. 166, 189-209), built 
 single-cylinder eigenfunction matching of truncated_cylinder_emm.py (Yeung 1981), imported from it.
 Independent of the C++ code. Run: /usr/bin/python3 truncated_cylinder_array_ky.py [--quick]
 
-Conventions of DESIGN §1 (as truncated_cylinder_emm.py): e^{-iωt}, ν = ω²/g, body normal into the
+Conventions of docs/theory.md (as truncated_cylinder_emm.py): e^{-iωt}, ν = ω²/g, body normal into the
 fluid, p = iωρφ, F_ij = ω²A_ij + iωB_ij, X_i = -iωρ ∫ (φ0 + φ7) n_i dS per unit amplitude,
 φ0 = -(igA/ω) f_0(z) e^{ik(x cos β + y sin β)}. Modes per body b: 1 surge, 2 sway, 3 heave, 4 roll,
 5 pitch, 6 yaw (zero for a circle), rotations about (x_b, y_b, 0).
@@ -551,7 +551,7 @@ def main():
         '# Columns: kind 0 = A_ij/(rho a^p), 1 = B_ij/(rho omega a^p) (p = 3 + number of rotational modes of i, j),',
         '# for i = (body, mode) <= j = (body2, mode2) in the order body*5 + mode (the matrices are symmetric);',
         '# kind 2 = X/(rho g A a^q) (q = 2 forces, 3 moments) on (body, mode) for heading_deg (re, im; phase referred',
-        '# to the origin, phi0 as DESIGN §1). Modes 1 surge 2 sway 3 heave 4 roll 5 pitch, rotations about (x_b, y_b, 0);',
+        '# to the origin, phi0 as docs/theory.md). Modes 1 surge 2 sway 3 heave 4 roll 5 pitch, rotations about (x_b, y_b, 0);',
         '# yaw (6) is zero. Conventions: e^{-i omega t}, F_ij = omega^2 A_ij + i omega B_ij, X_i = -i omega rho int (phi0+phi7) n_i dS.',
         'config,n_bodies,ka,nu_a,kind,body,mode,body2,mode2,heading_deg,re,im',
     ]

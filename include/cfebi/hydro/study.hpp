@@ -91,7 +91,7 @@ struct Study {
 };
 
 struct StudyTiming {
-  double setup_s = 0;               ///< mesh checks, mass properties, the frequency-independent solve setup
+  double setup_s = 0;               ///< the frequency-independent setup of the solve (K_s, its condensation, S_J)
   double sweep_s = 0;               ///< wall time of the whole frequency loop
   std::vector<double> frequency_s;  ///< each frequency's own wall time
 };
