@@ -444,7 +444,7 @@ def main():
                  '(tests/reference/truncated_cylinder_emm.py), N = %d exterior modes (interior N h/d).' % N_csv)
     lines.append('# Radius a, draft T, depth d; rho = g = 1 units scaled out: A_ij/(rho a^p), '
                  'B_ij/(rho omega a^p), p = 3 (11, 33), 4 (15), 5 (55); X_i/(rho g A a^q), q = 2 (1, 3), 3 (5).')
-    lines.append('# Conventions docs/theory.md (conventions): e^{-i omega t}, heading 0, phi0 = -(igA/omega) cosh k(z+d)/cosh kd e^{ikx}, '
+    lines.append('# Conventions (docs/theory.md): e^{-i omega t}, heading 0, phi0 = -(igA/omega) cosh k(z+d)/cosh kd e^{ikx}, '
                  'X_i = -i omega rho int (phi0+phi7) n_i dS; modes 1 surge, 3 heave, 5 pitch about (0,0,0).')
     lines.append('# ka = k0 a, k0 tanh(k0 d) = nu = omega^2/g; nua = nu a. phase_deg = arg X in degrees. '
                  'conv = max relative change of A, B, |X| from N/2 to N (an upper bound of the error).')
