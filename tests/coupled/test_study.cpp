@@ -9,12 +9,12 @@
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/mesh/shapes.hpp>
 
+#include "support/read_table.hpp"
 #include "support/tolerance.hpp"
 
 #include <array>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -114,29 +114,12 @@ TEST_CASE("Two hemispheres: bending orders 0 and 1 are heave and -(2/L) pitch, a
 
 namespace {
 
-// Rows of tests/data/truncated_cylinder_emm.csv for a = T = 1, d = 3 ('#' lines are comments).
+// Rows of tests/data/truncated_cylinder_emm.csv for a = T = 1, d = 3, by ka.
 std::map<double, std::map<std::string, double>> emm_table()
 {
-  const std::string path = std::string(CFEBI_TEST_DATA_DIR) + "/truncated_cylinder_emm.csv";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::vector<std::string> columns;
   std::map<double, std::map<std::string, double>> out;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream ss(line);
-    std::string x;
-    while (std::getline(ss, x, ',')) fields.push_back(x);
-    if (columns.empty()) {
-      columns = fields;
-      continue;
-    }
-    std::map<std::string, double> v;
-    for (std::size_t i = 1; i < fields.size(); ++i) v[columns[i]] = std::strtod(fields[i].c_str(), nullptr);
+  for (auto& v : test::read_commented_rows("truncated_cylinder_emm.csv"))
     if (v.at("a") == 1 && v.at("T") == 1 && v.at("d") == 3) out[v.at("ka")] = v;
-  }
   return out;
 }
 

@@ -18,13 +18,13 @@
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/mesh/shapes.hpp>
 
+#include "support/read_table.hpp"
 #include "support/tolerance.hpp"
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <complex>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
@@ -47,28 +47,11 @@ struct Geometry {
   double radius = 1, draft = 1, depth = 3;
 };
 
-// Rows of tests/data/truncated_cylinder_emm.csv for one geometry ('#' lines are comments).
+// Rows of tests/data/truncated_cylinder_emm.csv for one geometry.
 std::vector<Reference> reference_table(const Geometry& geo)
 {
-  const std::string path = std::string(CFEBI_TEST_DATA_DIR) + "/truncated_cylinder_emm.csv";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::vector<std::string> columns;
   std::vector<Reference> out;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) fields.push_back(f);
-    if (columns.empty()) {
-      columns = fields;
-      continue;
-    }
-    if (fields.size() != columns.size()) throw std::runtime_error("bad row in " + path + ": " + line);
-    std::map<std::string, double> v;
-    for (std::size_t i = 1; i < fields.size(); ++i) v[columns[i]] = std::strtod(fields[i].c_str(), nullptr);
+  for (const auto& v : test::read_commented_rows("truncated_cylinder_emm.csv")) {
     if (v.at("a") != geo.radius || v.at("T") != geo.draft || v.at("d") != geo.depth) continue;
     Reference r;
     r.ka = v.at("ka");
@@ -78,7 +61,7 @@ std::vector<Reference> reference_table(const Geometry& geo)
       r.force[x] = {v.at(std::string(x) + "_re"), v.at(std::string(x) + "_im")};
     out.push_back(r);
   }
-  if (out.empty()) throw std::runtime_error("no rows for the geometry in " + path);
+  if (out.empty()) throw std::runtime_error("no rows for the geometry in truncated_cylinder_emm.csv");
   return out;
 }
 

@@ -19,6 +19,8 @@
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/mesh/shapes.hpp>
 
+#include "support/read_table.hpp"
+
 #include <catch2/catch.hpp>
 
 #include <algorithm>
@@ -27,7 +29,6 @@
 #include <cmath>
 #include <complex>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -54,25 +55,8 @@ struct ReferenceFrequency {
 // header comment): kind 0 A, 1 B (i ≤ j, mirrored here), 2 X.
 std::vector<ReferenceFrequency> reference_table(int config)
 {
-  const std::string path = std::string(CFEBI_TEST_DATA_DIR) + "/truncated_cylinder_array_ky.csv";
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error("cannot open " + path);
-  std::string line;
-  std::vector<std::string> columns;
   std::vector<ReferenceFrequency> out;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::vector<std::string> fields;
-    std::stringstream s(line);
-    std::string f;
-    while (std::getline(s, f, ',')) fields.push_back(f);
-    if (columns.empty()) {
-      columns = fields;
-      continue;
-    }
-    if (fields.size() != columns.size()) throw std::runtime_error("bad row in " + path + ": " + line);
-    std::map<std::string, double> v;
-    for (std::size_t i = 0; i < fields.size(); ++i) v[columns[i]] = std::strtod(fields[i].c_str(), nullptr);
+  for (const auto& v : test::read_commented_rows("truncated_cylinder_array_ky.csv")) {
     if (static_cast<int>(v.at("config")) != config) continue;
     const double ka = v.at("ka");
     if (out.empty() || out.back().ka != ka) {
@@ -98,7 +82,7 @@ std::vector<ReferenceFrequency> reference_table(int config)
       m(i, j) = m(j, i) = v.at("re");
     }
   }
-  if (out.empty()) throw std::runtime_error("no rows for configuration " + std::to_string(config) + " in " + path);
+  if (out.empty()) throw std::runtime_error("no rows for configuration " + std::to_string(config) + " in truncated_cylinder_array_ky.csv");
   return out;
 }
 

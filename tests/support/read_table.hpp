@@ -3,6 +3,7 @@
 /// numbers (parsed with strtod, so 17-digit values round-trip exactly).
 #include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -45,6 +46,35 @@ inline Table read_table(const std::string& file_name)
   }
   if (table.rows.empty()) throw std::runtime_error("empty table " + path);
   return table;
+}
+
+/// The rows of a table with '#' comment lines (the eigenfunction-matching and interaction tables),
+/// each as column name → value (strtod: a text cell such as a case name reads as 0).
+inline std::vector<std::map<std::string, double>> read_commented_rows(const std::string& file_name)
+{
+  const std::string path = std::string(CFEBI_TEST_DATA_DIR) + "/" + file_name;
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot open " + path);
+  std::string line;
+  std::vector<std::string> columns;
+  std::vector<std::map<std::string, double>> out;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> fields;
+    std::stringstream s(line);
+    std::string f;
+    while (std::getline(s, f, ',')) fields.push_back(f);
+    if (columns.empty()) {
+      columns = fields;
+      continue;
+    }
+    if (fields.size() != columns.size()) throw std::runtime_error("bad row in " + path + ": " + line);
+    std::map<std::string, double> v;
+    for (std::size_t i = 0; i < fields.size(); ++i) v[columns[i]] = std::strtod(fields[i].c_str(), nullptr);
+    out.push_back(std::move(v));
+  }
+  if (out.empty()) throw std::runtime_error("empty table " + path);
+  return out;
 }
 
 }  // namespace cfebi::test
