@@ -5,7 +5,7 @@
 //        ./03-meshes --levels 4 --hex27 --output /tmp --no-vtu
 //        ./03-meshes --interpolate   Hex20 faces with every node on the sphere (the old fit)
 //
-// What:  for each canonical shape (DESIGN §2: a body inside its own rectangular box), the mesh
+// What:  for each canonical shape (a body inside its own rectangular box), the mesh
 //        size (nodes, elements, S_J nodes), the worst scaled Jacobian at the element nodes,
 //        the submerged volume and the waterplane area from the wetted body faces (divergence
 //        theorem) beside their exact values, and the largest front of the frontal solver's

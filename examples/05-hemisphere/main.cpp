@@ -52,7 +52,7 @@ struct HulmeRow {
 //
 // Heave (Table 1) as transcribed in LHEEA/Hulme_Heaving_Sphere, comparison/HulmeResult.dat
 // (Ecole Centrale de Nantes). Surge (Table 2) as transcribed in public Python code ("A and B of
-// surging sphere, table2"); DESIGN §7.6 warns that this transcription is wrong at Ka = 0.7
+// surging sphere, table2"); docs/validation.md §6 shows that this transcription is wrong at Ka = 0.7
 // and 2.5, so neither is used here, and its damping is only read up to Ka = 1.4. NaN: no
 // value taken. Both transcriptions agree with this program to 0.4 % or better at level 1
 // (README.md), an independent check of the entries used.

@@ -1,4 +1,4 @@
-// Signs of K2 = −W V⁻¹ U (DESIGN §2): with q pointing out of V1 the exterior must add
+// Signs of K2 = −W V⁻¹ U (docs/theory.md "The exterior integral equation on S_J"): with q pointing out of V1 the exterior must add
 // positive stiffness, and with the time factor e^{−iωt} an outgoing field carries energy away,
 // which makes the anti-Hermitian part of K2 negative semi-definite. A sign error in U, V, W, in
 // the normal or in the Green's function's radiation term flips one of these.

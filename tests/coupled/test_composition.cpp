@@ -1,4 +1,4 @@
-// Compile-time composition (DESIGN §6, docs/solver.md "Composition at compile time"): the FE
+// Compile-time composition (docs/solver.md "Composition at compile time"): the FE
 // volume rule is a type slot of CoupledSystem (default fem::DefaultRule<E>, results unchanged);
 // a second rule compiles and agrees within the discretisation error; CoupledSolver fixes
 // element, rule and Green's function in one type and gives solve_frequency's results; wrong

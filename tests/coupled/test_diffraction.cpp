@@ -1,5 +1,5 @@
 // Diffraction and exciting forces from the coupled FE/BIE system (hydro/diffraction.hpp):
-// the incident wave, the consistency identities of DESIGN §1 (symmetry of A and B, B ≥ 0,
+// the incident wave, the consistency identities (symmetry of A and B, B ≥ 0,
 // Haskind = direct, energy relation) on an axisymmetric and a non-axisymmetric body, the sign
 // of X in the long-wave limit, and the bottom-mounted cylinder against MacCamy & Fuchs (1954)
 // (tests/reference/maccamy_fuchs.py → tests/data/maccamy_fuchs.csv). The body pressures
@@ -401,7 +401,7 @@ TEST_CASE("Bottom-mounted cylinder, d/a = 1 and 5, ka = 0.1 ... 2.5: MacCamy & F
 
 namespace {
 
-// The identities of DESIGN §1 on one frequency's result, non-dimensional with length L.
+// The consistency identities on one frequency's result, non-dimensional with length L.
 struct Identities {
   double asym_a, asym_b, min_eig_b, haskind, energy;
 };

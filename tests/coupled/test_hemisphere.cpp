@@ -1,8 +1,8 @@
-// The first hydrodynamic result (DESIGN §7.6): heave and surge added mass and damping of a
+// The first hydrodynamic result (docs/validation.md §6): heave and surge added mass and damping of a
 // floating hemisphere (radius 1, deep water) from the coupled FE/BIE system, against
 // Hulme (1982), J. Fluid Mech. 121, Table 1 (heave), as transcribed in
 // LHEEA/Hulme_Heaving_Sphere comparison/HulmeResult.dat; surge (Table 2) at Ka = 1 from the
-// public transcription that DESIGN §7.6 flags as wrong only at Ka = 0.7 and 2.5.
+// public transcription that is wrong only at Ka = 0.7 and 2.5.
 // A/(ρ(2/3)πa³), B/(ρ(2/3)πa³ω) at Ka = 1: heave 0.4284, 0.2484; surge 0.5740, 0.3535.
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>

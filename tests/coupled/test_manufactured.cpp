@@ -1,4 +1,4 @@
-// The coupled manufactured test (DESIGN §7.9): φ = G(x; x_s) with the source x_s inside the
+// The coupled manufactured test (docs/validation.md §9): φ = G(x; x_s) with the source x_s inside the
 // body is an exact outgoing solution of the whole problem. Prescribe its flux on the body,
 // solve the coupled FE/BIE system, and compare φ in V1 and on S_J. A sign or transpose error in
 // K2 or W, or a wrong normal on S_B or S_J, gives O(1) errors that do not converge.

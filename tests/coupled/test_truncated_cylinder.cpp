@@ -1,4 +1,4 @@
-// Truncated floating vertical cylinder in water of finite depth (DESIGN §7.7): heave and surge
+// Truncated floating vertical cylinder in water of finite depth (docs/validation.md §7): heave and surge
 // added mass, damping and exciting forces from the coupled FE/BIE system with the finite-depth
 // Green's function, against the eigenfunction-matching solution of
 // tests/reference/truncated_cylinder_emm.py (Yeung 1981; converged to 5–6 digits in the number of

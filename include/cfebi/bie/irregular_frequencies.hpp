@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Irregular frequencies of the exterior boundary integral on a rectangular box (DESIGN §2,
+/// Irregular frequencies of the exterior boundary integral on a rectangular box (docs/theory.md "Irregular frequencies of a box",
 /// docs/theory.md "Irregular frequencies of a box"): prediction per symmetry class, proximity
 /// warnings, and a box proposal that keeps them away from requested frequencies.
 ///

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Mathematical constants and the physical defaults of DESIGN §1.
+/// Mathematical constants and the physical defaults (docs/theory.md, conventions).
 
 #include <numbers>
 

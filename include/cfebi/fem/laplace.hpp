@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// The FE Laplace problem of the inner region on its own (no exterior coupling), the first rung
-/// of the validation ladder (DESIGN §7):
+/// of the validation ladder (docs/validation.md §1):
 ///
 ///   ∇²φ = 0 in V,   ∂φ/∂n = ν φ on S_F (free_surface faces),   ∂φ/∂n = q on the other faces,
 ///

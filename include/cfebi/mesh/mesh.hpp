@@ -21,7 +21,7 @@ namespace cfebi::mesh {
 
 using Point3 = std::array<double, 3>;
 
-/// Physical boundaries of the coupled method (DESIGN §2).
+/// Physical boundaries of the coupled method (docs/theory.md "Meshes and tags").
 enum class BoundaryKind : std::uint8_t {
   body,          ///< wetted body surface S_B; `body` holds the body id
   free_surface,  ///< z = 0 inside a box, S_F

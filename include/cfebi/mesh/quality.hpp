@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Mesh checks for the coupled method (DESIGN §2). Each check throws cfebi::invalid_argument
+/// Mesh checks for the coupled method (docs/theory.md "The coupled system"). Each check throws cfebi::invalid_argument
 /// naming the element, face, body or box that fails:
 ///
 ///   check_jacobians       det J > 0 at every point of the quadrature rule (default 3×3×3 Gauss)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Linear water-wave dispersion relation (DESIGN §1), ν = ω²/g, water depth d (may be +∞):
+/// Linear water-wave dispersion relation, ν = ω²/g, water depth d (may be +∞):
 ///
 ///   propagating root   ν = k tanh(k d),            one real k > 0 (deep water: k = ν);
 ///   evanescent roots   ν = −k_m tan(k_m d),        k_m d ∈ ((m − ½)π, mπ), m = 1, 2, …
