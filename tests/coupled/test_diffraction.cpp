@@ -406,7 +406,7 @@ struct Identities {
   double asym_a, asym_b, min_eig_b, haskind, energy;
 };
 
-Identities identities(const hydro::FrequencyResult& r, const hydro::WaveConditions& water, double length)
+Identities identities(const hydro::FrequencyResult& r, double length)
 {
   return {hydro::asymmetry(r.added_mass, length), hydro::asymmetry(r.damping, length),
           hydro::smallest_eigenvalue_ratio(r.damping, length), hydro::haskind_error(r, length),
@@ -439,7 +439,7 @@ TEST_CASE("Yawed barge, deep water, 36 headings: A, B symmetric, B >= 0, Haskind
   const hydro::CoupledSystem<element::Hex20> system(body.mesh, bie::singular_model(g));
   const auto r = hydro::solve_frequency(system, g, hydro::Frequency::from_nu(nu, water), equally_spaced_headings(36, 0.1), hydro::ModeSet({{0.0, 0.0, -0.1}}));
   const double elapsed = seconds_since(t0);
-  const Identities id = identities(r, water, 1.0);
+  const Identities id = identities(r, 1.0);
   INFO("barge level 1, " << body.mesh.n_nodes() << " nodes, 42 right-hand sides, " << elapsed << " s: asym A "
                          << id.asym_a << ", B " << id.asym_b << "; min eig B " << id.min_eig_b << "; Haskind "
                          << id.haskind << "; energy " << id.energy);
@@ -488,7 +488,7 @@ TEST_CASE("Two hemispheres, each in its own box: identities of the 12 x 12 matri
   const double elapsed = seconds_since(t0);
   REQUIRE(r.n_bodies() == 2);
   REQUIRE(r.modes[8] == "body1:heave");
-  const Identities id = identities(r, water, 1.0);
+  const Identities id = identities(r, 1.0);
   INFO("two hemispheres, " << m.n_nodes() << " nodes, " << elapsed << " s: asym A " << id.asym_a << ", B "
                            << id.asym_b << "; min eig B " << id.min_eig_b << "; Haskind " << id.haskind
                            << "; energy " << id.energy << "; A(2,8) " << r.added_mass(2, 8));
