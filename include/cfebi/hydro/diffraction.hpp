@@ -376,7 +376,7 @@ struct NoSymmetry {};
 /// (ν) for deep water (InfiniteDepthGreen) or (ν, depth) for finite depth (FiniteDepthGreen),
 /// with a bie::singular_model overload.
 template <class G>
-concept WaveGreenFunction = green::GreenFunction<G> && (std::constructible_from<G, double> || std::constructible_from<G, double, double>) &&
+concept WaveGreenFunction = green::GreenFunction<G> && FrequencyGreenFunction<G> &&
                             requires(const G& g) {
                               { bie::singular_model(g) } -> std::same_as<bie::SingularModel>;
                             };
@@ -397,7 +397,8 @@ class CoupledSolver {
                 "(green::GreenFunction, constructible from (nu) or (nu, depth), with bie::singular_model), "
                 "e.g. green::InfiniteDepthGreen or green::FiniteDepthGreen");
   static_assert(std::same_as<Symmetry, NoSymmetry>,
-                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet; "
+                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet in the coupled solve "
+                "(cfebi::symmetry has the group types and bie/symmetrized.hpp the reduced integral operators); "
                 "the only Symmetry is hydro::NoSymmetry");
 
  public:

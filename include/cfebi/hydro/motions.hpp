@@ -116,6 +116,7 @@ void add_generalised_mass_and_restoring(const mesh::Mesh<E>& mesh, int id, int b
   CFEBI_REQUIRE(v > 0, "body " << id << " has no submerged volume (" << v << ")");
   const double rho_m = mass / v, rg = water.density * water.gravity;
   auto generalised = [&](int i) { return modes.mode(i).terms.front().rigid < 0; };
+  const std::vector<int> ids = body_ids(mesh);
   // ∂u_{i,z}/∂x_k by central differences (exact for the quadratic fields of beam modes up to round-off)
   auto grad_uz = [&](int i, const mesh::Point3& x) {
     Eigen::Vector3d g;
@@ -140,7 +141,7 @@ void add_generalised_mass_and_restoring(const mesh::Mesh<E>& mesh, int id, int b
         return Eigen::Vector3d(uj[0], uj[1], uj[2]).dot(grad_uz(i, x));
       });
       double pressure_part = 0;
-      detail::for_each_body_point<E, Rule>(mesh, body_ids(mesh), [&](int bb, int, const auto& s, double w, const auto&) {
+      detail::for_each_body_point<E, Rule>(mesh, ids, [&](int bb, int, const auto& s, double w, const auto&) {
         if (bb != b) return;
         const mesh::Point3 x{s.x[0], s.x[1], s.x[2]};
         const mesh::Point3 nb{-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]};
