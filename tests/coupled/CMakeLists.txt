@@ -5,7 +5,7 @@ cfebi_add_test(test_truncated_cylinder_array SOURCES test_truncated_cylinder_arr
 cfebi_add_test(test_field SOURCES test_field.cpp)
 
 # Composition errors are compile errors with a sentence: a 2-D rule as CoupledSystem's volume
-# rule (case 1) and an unimplemented symmetry group in CoupledSolver (case 2) must not build.
+# rule (case 1) and a type that is not a symmetry group in CoupledSolver (case 2) must not build.
 foreach(case 1 2)
   add_executable(failtest_composition_${case} EXCLUDE_FROM_ALL failtest/composition.cpp)
   target_link_libraries(failtest_composition_${case} PRIVATE cfebi::cfebi)
@@ -16,5 +16,6 @@ endforeach()
 set_tests_properties(coupled.failtest.composition_1 PROPERTIES
   PASS_REGULAR_EXPRESSION "VolumeRule must be a compile-time quadrature rule")
 set_tests_properties(coupled.failtest.composition_2 PROPERTIES
-  PASS_REGULAR_EXPRESSION "symmetry groups are not implemented yet")
+  PASS_REGULAR_EXPRESSION "Symmetry must be a symmetry group")
 cfebi_add_test(test_study SOURCES test_study.cpp)
+cfebi_add_test(test_symmetric_system SOURCES test_symmetric_system.cpp)

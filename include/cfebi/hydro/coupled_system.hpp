@@ -94,6 +94,215 @@ concept CompileTimeRule = quadrature::QuadratureRule<R> && requires {
   R::weights[0];
 } && (R::dim == Dim);
 
+namespace detail {
+
+/// The real condensation of K_s onto R = S_F ∪ S_J (mesh-node variables), with φ = 0 imposed at
+/// a set of Dirichlet nodes (the odd mirror planes of a symmetric problem's irrep; none
+/// otherwise), and the per-frequency dense solve on R. A Dirichlet node keeps its variable with
+/// the equation φ = 1·φ = 0: its rows and columns of every element matrix are zeroed and the
+/// diagonal set to 1, and in the dense block its row and column are cleared once −ν M_F and K2
+/// are added.
+template <class E, class VolumeRule>
+class FrontalCondensation {
+ public:
+  using Complex = std::complex<double>;
+  using Clock = std::chrono::steady_clock;
+  static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+  /// `jump_nodes` are the mesh nodes of the S_J potential unknowns (in surface order),
+  /// `dirichlet` the mesh nodes held at φ = 0 (sorted or not; may be empty).
+  FrontalCondensation(const mesh::Mesh<E>& mesh, const Eigen::SparseMatrix<double>& surface_mass,
+                      const std::vector<int>& jump_nodes, const std::vector<int>& dirichlet)
+  {
+    const auto t0 = Clock::now();
+    const int n = mesh.n_nodes();
+    std::vector<char> keep(static_cast<std::size_t>(n), 0);
+    is_dirichlet_.assign(static_cast<std::size_t>(n), 0);
+    for (int a : dirichlet) is_dirichlet_[static_cast<std::size_t>(a)] = 1;
+    for (int j = 0; j < surface_mass.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(surface_mass, j); it; ++it) {
+        if (!keep[static_cast<std::size_t>(it.row())]) ++info_.free_surface_nodes;
+        keep[static_cast<std::size_t>(it.row())] = 1;
+      }
+    for (int a : jump_nodes) keep[static_cast<std::size_t>(a)] = 1;
+    info_.jump_nodes = static_cast<int>(jump_nodes.size());
+    std::vector<int> retained;
+    for (int a = 0; a < n; ++a)
+      if (keep[static_cast<std::size_t>(a)]) retained.push_back(a);
+
+    solver::ElementTopology topology(n);
+    for (int e = 0; e < mesh.n_elements(); ++e) topology.add_element(mesh.elements[e]);
+    solver::OrderingOptions oo;
+    oo.retained_last = true;
+    std::vector<int> order = solver::order_elements(topology, retained, oo);
+    solver_ = std::make_unique<solver::FrontalSolver<double>>(std::move(topology));
+    solver_->set_retained(retained);
+    solver_->set_element_order(std::move(order));
+    // K_s on the eliminated nodes is symmetric positive definite (each part of V1 touches R),
+    // so threshold pivoting never delays; if it did, the delayed nodes join the block.
+    const solver::Condensation<double> c = solver_->factorize(
+        [&](int e, solver::ElementMatrices<double>& em) {
+          em.matrix = fem::element_stiffness<E, VolumeRule>(mesh.element_nodes(e), e);
+          for (int a = 0; a < E::n_nodes; ++a) {
+            if (!is_dirichlet_[static_cast<std::size_t>(mesh.elements[e][a])]) continue;
+            em.matrix.row(a).setZero();
+            em.matrix.col(a).setZero();
+            em.matrix(a, a) = 1.0;
+          }
+        },
+        0);
+    CFEBI_NUMERIC_CHECK(c.row_variables == c.col_variables,
+                        "the condensation of K_s has different row and column variables");
+    retained_ = c.matrix;
+    variables_ = c.col_variables;
+    std::vector<int> position(static_cast<std::size_t>(n), -1);
+    for (std::size_t i = 0; i < variables_.size(); ++i)
+      position[static_cast<std::size_t>(variables_[i])] = static_cast<int>(i);
+    for (int a : jump_nodes) {
+      CFEBI_NUMERIC_CHECK(position[static_cast<std::size_t>(a)] >= 0, "S_J node " << a << " was eliminated");
+      surface_position_.push_back(position[static_cast<std::size_t>(a)]);
+    }
+    for (int j = 0; j < surface_mass.outerSize(); ++j)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(surface_mass, j); it; ++it) {
+        const int r = position[static_cast<std::size_t>(it.row())], q = position[static_cast<std::size_t>(it.col())];
+        CFEBI_NUMERIC_CHECK(r >= 0 && q >= 0, "free-surface node " << it.row() << " was eliminated");
+        mf_.emplace_back(r, q, it.value());
+      }
+    for (std::size_t i = 0; i < variables_.size(); ++i)
+      if (is_dirichlet_[static_cast<std::size_t>(variables_[i])]) dirichlet_position_.push_back(static_cast<int>(i));
+    info_.retained = static_cast<int>(variables_.size());
+    info_.frontal = solver_->statistics();
+    info_.seconds = since(t0);
+  }
+
+  const CondensationInfo& info() const { return info_; }
+  bool is_dirichlet(int node) const { return is_dirichlet_[static_cast<std::size_t>(node)] != 0; }
+
+  /// φ at every mesh node for the loads (n_nodes × n_rhs; their rows at Dirichlet nodes are
+  /// ignored), K2 (surface numbering) and ν.
+  Eigen::MatrixXcd solve(const Eigen::MatrixXcd& k2, double nu, const Eigen::MatrixXcd& loads, SolveProfile& p) const
+  {
+    auto t = Clock::now();
+    Eigen::MatrixXcd a = retained_.template cast<Complex>();
+    for (const auto& m : mf_) a(m.row(), m.col()) -= nu * m.value();
+    const auto& pos = surface_position_;
+    for (Eigen::Index j = 0; j < k2.cols(); ++j)
+      for (Eigen::Index i = 0; i < k2.rows(); ++i) a(pos[i], pos[j]) += k2(i, j);
+    for (int d : dirichlet_position_) {
+      a.row(d).setZero();
+      a.col(d).setZero();
+      a(d, d) = 1.0;
+    }
+    p.assemble = since(t);
+    p.retained = static_cast<int>(a.rows());
+
+    const Eigen::Index r = loads.cols();
+    Eigen::MatrixXd split(loads.rows(), 2 * r);
+    split.leftCols(r) = loads.real();
+    split.rightCols(r) = loads.imag();
+    for (Eigen::Index node = 0; node < loads.rows(); ++node)
+      if (is_dirichlet_[static_cast<std::size_t>(node)]) split.row(node).setZero();
+    // The solver's forward and back substitutions share its stored right-hand sides: one
+    // solve at a time per geometry (the Green's-function integrals run in parallel).
+    const std::lock_guard lock(mutex_);
+    t = Clock::now();
+    const Eigen::MatrixXd y = solver_->condense_rhs(split);
+    Eigen::MatrixXcd b(y.rows(), r);
+    b.real() = y.leftCols(r);
+    b.imag() = y.rightCols(r);
+    p.condense = since(t);
+
+    t = Clock::now();
+    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
+    const Eigen::MatrixXcd x = lu.solve(b);
+    p.factor = since(t);
+    CFEBI_NUMERIC_CHECK(x.allFinite(), "the dense coupled system on S_F ∪ S_J (" << a.rows()
+                                                                               << " unknowns) is singular at nu = " << nu);
+    t = Clock::now();
+    Eigen::MatrixXcd phi = solver_->back_substitute(x);
+    p.back = since(t);
+    return phi;
+  }
+
+ private:
+  std::unique_ptr<solver::FrontalSolver<double>> solver_;
+  mutable std::mutex mutex_;
+  Eigen::MatrixXd retained_;                 // condensed K_s on variables_
+  std::vector<int> variables_;               // mesh nodes of the retained block
+  std::vector<int> surface_position_;        // S_J surface node → position in the block
+  std::vector<Eigen::Triplet<double>> mf_;   // M_F entries at block positions
+  std::vector<char> is_dirichlet_;           // per mesh node
+  std::vector<int> dirichlet_position_;      // block positions of Dirichlet nodes
+  CondensationInfo info_;
+};
+
+/// The reference path: a sparse LU of the whole complex system K_s − ν M_F + K2, with φ = 0 at
+/// the `dirichlet` mesh nodes (rows and columns replaced by the identity, loads there ignored).
+inline Eigen::MatrixXcd solve_sparse(const Eigen::SparseMatrix<double>& stiffness,
+                                     const Eigen::SparseMatrix<double>& surface_mass, const std::vector<int>& jump_nodes,
+                                     const std::vector<char>& is_dirichlet, const Eigen::MatrixXcd& k2, double nu,
+                                     const Eigen::MatrixXcd& loads, SolveProfile& p)
+{
+  using Complex = std::complex<double>;
+  using Clock = std::chrono::steady_clock;
+  auto since = [](Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  const auto dirichlet = [&](Eigen::Index a) {
+    return !is_dirichlet.empty() && is_dirichlet[static_cast<std::size_t>(a)] != 0;
+  };
+  auto t = Clock::now();
+  const Eigen::Index n = stiffness.rows();
+  std::vector<Eigen::Triplet<Complex>> tr;
+  tr.reserve(static_cast<std::size_t>(stiffness.nonZeros() + k2.size()));
+  const Eigen::SparseMatrix<double> k1 = stiffness - nu * surface_mass;
+  for (int c = 0; c < k1.outerSize(); ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(k1, c); it; ++it)
+      if (!dirichlet(it.row()) && !dirichlet(it.col())) tr.emplace_back(it.row(), it.col(), it.value());
+  for (int j = 0; j < k2.cols(); ++j)
+    for (int i = 0; i < k2.rows(); ++i) {
+      const int r = jump_nodes[static_cast<std::size_t>(i)], c = jump_nodes[static_cast<std::size_t>(j)];
+      if (!dirichlet(r) && !dirichlet(c)) tr.emplace_back(r, c, k2(i, j));
+    }
+  Eigen::MatrixXcd b = loads;
+  for (Eigen::Index a = 0; a < n; ++a)
+    if (dirichlet(a)) {
+      tr.emplace_back(a, a, 1.0);
+      b.row(a).setZero();
+    }
+  Eigen::SparseMatrix<Complex> a(n, n);
+  a.setFromTriplets(tr.begin(), tr.end());
+  p.assemble = since(t);
+  t = Clock::now();
+  Eigen::SparseLU<Eigen::SparseMatrix<Complex>> lu;
+  lu.analyzePattern(a);
+  lu.factorize(a);
+  CFEBI_NUMERIC_CHECK(lu.info() == Eigen::Success, "sparse LU of the coupled system (" << n << " unknowns) failed at nu = "
+                                                                                       << nu << ": " << lu.lastErrorMessage());
+  Eigen::MatrixXcd phi = lu.solve(b);
+  p.factor = since(t);
+  return phi;
+}
+
+/// Refuses a mesh with faces tagged symmetry_x / symmetry_y for a solver without that mirror
+/// (`x_mirror`, `y_mirror`): solved as it stands, the plane would act as a wall.
+template <class E>
+void check_symmetry_tags(const mesh::Mesh<E>& mesh, bool x_mirror, bool y_mirror, const char* solver)
+{
+  for (const auto& f : mesh.boundary_faces) {
+    const bool x = f.tag.kind == mesh::BoundaryKind::symmetry_x, y = f.tag.kind == mesh::BoundaryKind::symmetry_y;
+    CFEBI_REQUIRE(!(x && !x_mirror) && !(y && !y_mirror),
+                  solver << ": face " << f.local_face << " of element " << f.element << " is tagged "
+                         << mesh::to_string(f.tag.kind) << ": the mesh is the "
+                         << (x ? "x >= 0" : "y >= 0")
+                         << " part of a symmetric problem, which this solver would treat as a wall; solve it "
+                            "with a symmetry group that has the plane "
+                         << (x ? "x = 0" : "y = 0")
+                         << " (hydro::SymmetricCoupledSystem, or CoupledSolver's Symmetry slot) or solve "
+                            "symmetry::mirror_complete(mesh)");
+  }
+}
+
+}  // namespace detail
+
 template <class E, class VolumeRule = fem::DefaultRule<E>, class FaceRule = fem::DefaultRule<typename E::FaceElement>>
 class CoupledSystem {
   static_assert(element::ElementWithFaces<E>,
@@ -115,17 +324,33 @@ class CoupledSystem {
 
   /// `model` describes the singular part of the Green's functions that `solve` will be given
   /// (bie::singular_model(g) of any of them: it does not depend on the frequency). With the
-  /// frontal strategy the real condensation of K_s happens here, once.
+  /// frontal strategy the real condensation of K_s happens here, once. The mesh must cover the
+  /// whole fluid region: faces tagged symmetry_x / symmetry_y are refused (SymmetricCoupledSystem).
   CoupledSystem(const mesh::Mesh<E>& mesh, const bie::SingularModel& model,
+                SolveStrategy strategy = SolveStrategy::frontal)
+      : CoupledSystem(mesh, checked_surface(mesh), model, strategy)
+  {
+  }
+
+  /// The same with the S_J surface given (its mesh_node must map every potential node to a node
+  /// of `mesh`): e.g. the mirror completion of a fundamental surface, whose collocation set is
+  /// mirror-symmetric (symmetry::mirror_complete).
+  CoupledSystem(const mesh::Mesh<E>& mesh, bie::BoundarySurface<Face> surface, const bie::SingularModel& model,
                 SolveStrategy strategy = SolveStrategy::frontal)
       : mesh_(mesh),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(mesh)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(mesh, mesh::BoundaryKind::free_surface)),
-        surface_(bie::extract_surface(mesh)),
+        surface_(std::move(surface)),
         static_(bie::static_operators(surface_, model)),
         strategy_(strategy),
-        stage_(std::make_shared<FrontalStage>())
+        stage_(std::make_shared<Stage>())
   {
+    detail::check_symmetry_tags(mesh, false, false, "CoupledSystem");
+    for (int j = 0; j < surface_.n_potential(); ++j)
+      CFEBI_REQUIRE(surface_.mesh_node[static_cast<std::size_t>(j)] >= 0 &&
+                        surface_.mesh_node[static_cast<std::size_t>(j)] < mesh.n_nodes(),
+                    "CoupledSystem: surface node " << j << " has mesh node " << surface_.mesh_node[static_cast<std::size_t>(j)]
+                                                   << ", not a node of the mesh (" << mesh.n_nodes() << " nodes)");
     if (strategy_ == SolveStrategy::frontal) frontal_stage();
   }
 
@@ -136,7 +361,7 @@ class CoupledSystem {
   SolveStrategy strategy() const { return strategy_; }
 
   /// The frontal condensation's statistics (condenses now if it has not been done yet).
-  CondensationInfo condensation_info() const { return frontal_stage().info; }
+  CondensationInfo condensation_info() const { return frontal_stage().info(); }
 
   /// The weak form's load ∫_S g w dS on the faces of `kind` for a complex flux g(x, n) (n the
   /// unit normal out of V1).
@@ -215,25 +440,22 @@ class CoupledSystem {
     SolveProfile local;
     SolveProfile& p = profile ? *profile : local;
     p = {};
-    return strategy == SolveStrategy::frontal ? solve_frontal(k2, nu, loads, p) : solve_sparse(k2, nu, loads, p);
+    if (strategy == SolveStrategy::frontal) return frontal_stage().solve(k2, nu, loads, p);
+    return detail::solve_sparse(stiffness_, surface_mass_, surface_.mesh_node, {}, k2, nu, loads, p);
   }
 
  private:
-  using Clock = std::chrono::steady_clock;
-  static double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-  /// The real condensation of K_s onto R = S_F ∪ S_J (mesh-node variables) and what each
-  /// frequency needs to add to it.
-  struct FrontalStage {
+  using Condensation = detail::FrontalCondensation<E, VolumeRule>;
+  struct Stage {
     std::once_flag once;
-    std::mutex mutex;  // the solver's forward and back substitutions keep state
-    std::unique_ptr<solver::FrontalSolver<double>> solver;
-    Eigen::MatrixXd retained;               // condensed K_s on `variables`
-    std::vector<int> variables;             // mesh nodes of the retained block
-    std::vector<int> surface_position;      // S_J surface node → position in the block
-    std::vector<Eigen::Triplet<double>> mf;  // M_F entries at block positions
-    CondensationInfo info;
+    std::unique_ptr<Condensation> condensation;
   };
+
+  static bie::BoundarySurface<Face> checked_surface(const mesh::Mesh<E>& mesh)
+  {
+    detail::check_symmetry_tags(mesh, false, false, "CoupledSystem");
+    return bie::extract_surface(mesh);
+  }
 
   void check_arguments(double nu, const Eigen::MatrixXcd& values, const char* what = "loads") const
   {
@@ -242,129 +464,12 @@ class CoupledSystem {
                   what << " have " << values.rows() << " rows, the mesh " << mesh_.n_nodes() << " nodes");
   }
 
-  const FrontalStage& frontal_stage() const
+  const Condensation& frontal_stage() const
   {
-    std::call_once(stage_->once, [this] { condense(*stage_); });
-    return *stage_;
-  }
-
-  void condense(FrontalStage& s) const
-  {
-    const auto t0 = Clock::now();
-    const int n = mesh_.n_nodes();
-    std::vector<char> keep(static_cast<std::size_t>(n), 0);
-    for (int j = 0; j < surface_mass_.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(surface_mass_, j); it; ++it) {
-        if (!keep[static_cast<std::size_t>(it.row())]) ++s.info.free_surface_nodes;
-        keep[static_cast<std::size_t>(it.row())] = 1;
-      }
-    for (int a : surface_.mesh_node) keep[static_cast<std::size_t>(a)] = 1;
-    s.info.jump_nodes = surface_.n_potential();
-    std::vector<int> retained;
-    for (int a = 0; a < n; ++a)
-      if (keep[static_cast<std::size_t>(a)]) retained.push_back(a);
-
-    solver::ElementTopology topology(n);
-    for (int e = 0; e < mesh_.n_elements(); ++e) topology.add_element(mesh_.elements[e]);
-    solver::OrderingOptions oo;
-    oo.retained_last = true;
-    std::vector<int> order = solver::order_elements(topology, retained, oo);
-    s.solver = std::make_unique<solver::FrontalSolver<double>>(std::move(topology));
-    s.solver->set_retained(retained);
-    s.solver->set_element_order(std::move(order));
-    // K_s on the eliminated nodes is symmetric positive definite (each part of V1 touches R),
-    // so threshold pivoting never delays; if it did, the delayed nodes join the block.
-    const solver::Condensation<double> c = s.solver->factorize(
-        [&](int e, solver::ElementMatrices<double>& em) { em.matrix = fem::element_stiffness<E, VolumeRule>(mesh_.element_nodes(e), e); },
-        0);
-    CFEBI_NUMERIC_CHECK(c.row_variables == c.col_variables,
-                        "the condensation of K_s has different row and column variables");
-    s.retained = c.matrix;
-    s.variables = c.col_variables;
-    std::vector<int> position(static_cast<std::size_t>(n), -1);
-    for (std::size_t i = 0; i < s.variables.size(); ++i) position[static_cast<std::size_t>(s.variables[i])] = static_cast<int>(i);
-    s.surface_position.clear();
-    for (int a : surface_.mesh_node) {
-      CFEBI_NUMERIC_CHECK(position[static_cast<std::size_t>(a)] >= 0, "S_J node " << a << " was eliminated");
-      s.surface_position.push_back(position[static_cast<std::size_t>(a)]);
-    }
-    s.mf.clear();
-    for (int j = 0; j < surface_mass_.outerSize(); ++j)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(surface_mass_, j); it; ++it) {
-        const int r = position[static_cast<std::size_t>(it.row())], q = position[static_cast<std::size_t>(it.col())];
-        CFEBI_NUMERIC_CHECK(r >= 0 && q >= 0, "free-surface node " << it.row() << " was eliminated");
-        s.mf.emplace_back(r, q, it.value());
-      }
-    s.info.retained = static_cast<int>(s.variables.size());
-    s.info.frontal = s.solver->statistics();
-    s.info.seconds = since(t0);
-  }
-
-  Eigen::MatrixXcd solve_frontal(const Eigen::MatrixXcd& k2, double nu, const Eigen::MatrixXcd& loads,
-                                 SolveProfile& p) const
-  {
-    const FrontalStage& s = frontal_stage();
-    auto t = Clock::now();
-    Eigen::MatrixXcd a = s.retained.template cast<Complex>();
-    for (const auto& m : s.mf) a(m.row(), m.col()) -= nu * m.value();
-    const auto& pos = s.surface_position;
-    for (Eigen::Index j = 0; j < k2.cols(); ++j)
-      for (Eigen::Index i = 0; i < k2.rows(); ++i) a(pos[i], pos[j]) += k2(i, j);
-    p.assemble = since(t);
-    p.retained = static_cast<int>(a.rows());
-
-    const Eigen::Index r = loads.cols();
-    Eigen::MatrixXd split(loads.rows(), 2 * r);
-    split.leftCols(r) = loads.real();
-    split.rightCols(r) = loads.imag();
-    // The solver's forward and back substitutions share its stored right-hand sides: one
-    // solve at a time per geometry (the Green's-function integrals above run in parallel).
-    const std::lock_guard lock(stage_->mutex);
-    t = Clock::now();
-    const Eigen::MatrixXd y = s.solver->condense_rhs(split);
-    Eigen::MatrixXcd b(y.rows(), r);
-    b.real() = y.leftCols(r);
-    b.imag() = y.rightCols(r);
-    p.condense = since(t);
-
-    t = Clock::now();
-    const Eigen::PartialPivLU<Eigen::MatrixXcd> lu(a);
-    const Eigen::MatrixXcd x = lu.solve(b);
-    p.factor = since(t);
-    CFEBI_NUMERIC_CHECK(x.allFinite(), "the dense coupled system on S_F ∪ S_J (" << a.rows()
-                                                                               << " unknowns) is singular at nu = " << nu);
-
-    t = Clock::now();
-    Eigen::MatrixXcd phi = s.solver->back_substitute(x);
-    p.back = since(t);
-    return phi;
-  }
-
-  Eigen::MatrixXcd solve_sparse(const Eigen::MatrixXcd& k2, double nu, const Eigen::MatrixXcd& loads,
-                                SolveProfile& p) const
-  {
-    auto t = Clock::now();
-    std::vector<Eigen::Triplet<Complex>> tr;
-    tr.reserve(static_cast<std::size_t>(stiffness_.nonZeros() + k2.size()));
-    const Eigen::SparseMatrix<double> k1 = stiffness_ - nu * surface_mass_;
-    for (int c = 0; c < k1.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(k1, c); it; ++it) tr.emplace_back(it.row(), it.col(), it.value());
-    const auto& to_mesh = surface_.mesh_node;
-    for (int j = 0; j < k2.cols(); ++j)
-      for (int i = 0; i < k2.rows(); ++i) tr.emplace_back(to_mesh[i], to_mesh[j], k2(i, j));
-    Eigen::SparseMatrix<Complex> a(mesh_.n_nodes(), mesh_.n_nodes());
-    a.setFromTriplets(tr.begin(), tr.end());
-    p.assemble = since(t);
-    t = Clock::now();
-    Eigen::SparseLU<Eigen::SparseMatrix<Complex>> lu;
-    lu.analyzePattern(a);
-    lu.factorize(a);
-    CFEBI_NUMERIC_CHECK(lu.info() == Eigen::Success,
-                        "sparse LU of the coupled system (" << mesh_.n_nodes() << " unknowns) failed at nu = " << nu
-                                                            << ": " << lu.lastErrorMessage());
-    Eigen::MatrixXcd phi = lu.solve(loads);
-    p.factor = since(t);
-    return phi;
+    std::call_once(stage_->once, [this] {
+      stage_->condensation = std::make_unique<Condensation>(mesh_, surface_mass_, surface_.mesh_node, std::vector<int>{});
+    });
+    return *stage_->condensation;
   }
 
   const mesh::Mesh<E>& mesh_;
@@ -373,7 +478,7 @@ class CoupledSystem {
   bie::BoundarySurface<Face> surface_;
   bie::StaticOperators<Face> static_;
   SolveStrategy strategy_;
-  std::shared_ptr<FrontalStage> stage_;  // shared by copies: the condensation is of the geometry
+  std::shared_ptr<Stage> stage_;  // shared by copies: the condensation is of the geometry
 };
 
 }  // namespace cfebi::hydro

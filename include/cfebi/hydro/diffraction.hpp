@@ -54,6 +54,7 @@
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/modes.hpp>
 #include <cfebi/hydro/radiation.hpp>
+#include <cfebi/hydro/symmetric_system.hpp>
 #include <cfebi/hydro/waves.hpp>
 #include <cfebi/mesh/mesh.hpp>
 #include <cfebi/quadrature/tensor_rule.hpp>
@@ -203,11 +204,20 @@ struct FrequencyResult {
   int n_headings() const { return static_cast<int>(headings.size()); }
 };
 
+/// A coupled system solve_frequency can solve: CoupledSystem, or SymmetricCoupledSystem (which
+/// presents the mirror-completed problem: its mesh() and surface() are the full ones).
+template <class S>
+concept CoupledSystemType = requires(const S& s, const Eigen::MatrixXcd& phi) {
+  s.mesh().n_nodes();
+  s.surface().n_flux();
+  { s.surface_potentials(phi) } -> std::convertible_to<Eigen::MatrixXcd>;
+};
+
 /// Radiation of every mode of `modes` and diffraction of every heading at frequency f, in one
 /// coupled solve with n_modes + n_headings right-hand sides. g must be f's Green's function
 /// (make_green(f); its singular model the system's).
-template <class E, class VolumeRule, class FaceRule, class Green>
-FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Green& g, const Frequency& f,
+template <CoupledSystemType System, class Green>
+FrequencyResult solve_frequency(const System& system, const Green& g, const Frequency& f,
                                 const std::vector<double>& headings, const ModeSet& modes)
 {
   using Complex = std::complex<double>;
@@ -251,8 +261,8 @@ FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& sy
 }
 
 /// The same with the Green's function made from f (make_green<Green>(f)).
-template <class Green, class E, class VolumeRule, class FaceRule>
-FrequencyResult solve_frequency(const CoupledSystem<E, VolumeRule, FaceRule>& system, const Frequency& f,
+template <class Green, CoupledSystemType System>
+FrequencyResult solve_frequency(const System& system, const Frequency& f,
                                 const std::vector<double>& headings, const ModeSet& modes)
 {
   return solve_frequency(system, make_green<Green>(f), f, headings, modes);
@@ -368,9 +378,8 @@ inline Eigen::MatrixXcd integrate_pressures(const BodyPressures& s, const Eigen:
 // ---------------------------------------------------------------------------------------------
 // Compile-time composition: CoupledSolver<E, VolumeRule, Green, Symmetry>.
 
-/// The trivial symmetry group: the mesh covers the whole fluid domain. The only group
-/// implemented; reflection groups (docs/theory.md "Symmetry") will be further types of this slot.
-struct NoSymmetry {};
+/// The trivial symmetry group: the mesh covers the whole fluid domain.
+using NoSymmetry = symmetry::Trivial;
 
 /// A Green's function type the CoupledSolver can build per frequency: GreenFunction, made from
 /// (ν) for deep water (InfiniteDepthGreen) or (ν, depth) for finite depth (FiniteDepthGreen),
@@ -381,6 +390,17 @@ concept WaveGreenFunction = green::GreenFunction<G> && FrequencyGreenFunction<G>
                               { bie::singular_model(g) } -> std::same_as<bie::SingularModel>;
                             };
 
+namespace detail {
+template <bool Reduced, class E, class G, class VolumeRule>
+struct SystemOf {
+  using type = CoupledSystem<E, VolumeRule>;
+};
+template <class E, class G, class VolumeRule>
+struct SystemOf<true, E, G, VolumeRule> {
+  using type = SymmetricCoupledSystem<E, G, VolumeRule>;
+};
+}  // namespace detail
+
 /// One type for one composition: element E, FE volume rule, Green's function, symmetry group.
 ///
 ///   using Solver = hydro::CoupledSolver<element::Hex20, quadrature::TensorRule<quadrature::GaussLegendre<3>, 3>,
@@ -389,29 +409,49 @@ concept WaveGreenFunction = green::GreenFunction<G> && FrequencyGreenFunction<G>
 ///   const hydro::ModeSet modes({{0, 0, 0}});                // six rigid modes of one body
 ///   const hydro::FrequencyResult r = solver.solve(solver.frequency_from_nu(nu), headings, modes);
 ///
-/// It owns the CoupledSystem<E, VolumeRule> and builds Green(ν) or Green(ν, depth) per frequency.
+/// It owns the CoupledSystem<E, VolumeRule> (Symmetry = NoSymmetry, the mesh covers the whole
+/// fluid) or the SymmetricCoupledSystem<E, Symmetry, VolumeRule> (symmetry::ReflectionX,
+/// ReflectionY or TwoPlanes: the mesh is the fundamental part, x ≥ 0 and/or y ≥ 0, and every
+/// result is of the mirror-completed problem), and builds Green(ν) or Green(ν, depth) per frequency.
+///
+///   using Quarter = hydro::CoupledSolver<element::Hex20, fem::DefaultRule<element::Hex20>,
+///                                        green::InfiniteDepthGreen, symmetry::TwoPlanes>;
+///   const Quarter solver(quarter.mesh, water);              // r.radiation_potential on solver.mesh()
 template <class E, class VolumeRule = fem::DefaultRule<E>, class Green = green::InfiniteDepthGreen, class Symmetry = NoSymmetry>
 class CoupledSolver {
   static_assert(WaveGreenFunction<Green>,
                 "CoupledSolver<E, VolumeRule, Green, ...>: Green must be a wave Green's function "
                 "(green::GreenFunction, constructible from (nu) or (nu, depth), with bie::singular_model), "
                 "e.g. green::InfiniteDepthGreen or green::FiniteDepthGreen");
-  static_assert(std::same_as<Symmetry, NoSymmetry>,
-                "CoupledSolver<E, VolumeRule, Green, Symmetry>: symmetry groups are not implemented yet in the coupled solve "
-                "(cfebi::symmetry has the group types and bie/symmetrized.hpp the reduced integral operators); "
-                "the only Symmetry is hydro::NoSymmetry");
+  static_assert(symmetry::SymmetryGroup<Symmetry>,
+                "CoupledSolver<E, VolumeRule, Green, Symmetry>: Symmetry must be a symmetry group "
+                "(symmetry::SymmetryGroup: hydro::NoSymmetry = symmetry::Trivial, symmetry::ReflectionX, "
+                "symmetry::ReflectionY or symmetry::TwoPlanes)");
+
+  static constexpr bool reduced = [] {
+    if constexpr (symmetry::SymmetryGroup<Symmetry>)
+      return Symmetry::order > 1;
+    else
+      return false;
+  }();
 
  public:
-  using System = CoupledSystem<E, VolumeRule>;
+  using System = typename detail::SystemOf<reduced, E, Symmetry, VolumeRule>::type;
   using GreenFunction = Green;
   using SymmetryGroup = Symmetry;
 
-  CoupledSolver(const mesh::Mesh<E>& mesh, const WaveConditions& water, SolveStrategy strategy = SolveStrategy::frontal)
-      : water_(checked(water)), system_(mesh, bie::singular_model(make_green<Green>(Frequency::from_nu(1.0, water))), strategy)
+  /// `mesh`: the whole mesh (NoSymmetry) or the fundamental one; `bodies`: π_g on the body ids
+  /// for mirror twins (symmetric groups only; empty: every body lies on the mirrors).
+  CoupledSolver(const mesh::Mesh<E>& mesh, const WaveConditions& water, SolveStrategy strategy = SolveStrategy::frontal,
+                const symmetry::BodyPermutation<Symmetry>& bodies = {})
+      : water_(checked(water)), system_(make_system(mesh, water, strategy, bodies))
   {
   }
 
   const System& system() const { return system_; }
+  /// The mesh of every result (the mirror completion of the fundamental mesh if Symmetry is a
+  /// reflection group).
+  const mesh::Mesh<E>& mesh() const { return system_.mesh(); }
   const WaveConditions& water() const { return water_; }
 
   /// A frequency in this solver's water.
@@ -439,6 +479,17 @@ class CoupledSolver {
   {
     detail::check_water(w);
     return w;
+  }
+  static System make_system(const mesh::Mesh<E>& mesh, const WaveConditions& water, SolveStrategy strategy,
+                            const symmetry::BodyPermutation<Symmetry>& bodies)
+  {
+    const bie::SingularModel model = bie::singular_model(make_green<Green>(Frequency::from_nu(1.0, water)));
+    if constexpr (reduced) {
+      return System(mesh, model, bodies, strategy);
+    } else {
+      CFEBI_REQUIRE(bodies.n_bodies() == 0, "CoupledSolver: a body permutation needs a reflection group");
+      return System(mesh, model, strategy);
+    }
   }
   void check_frequency(const Frequency& f) const
   {
