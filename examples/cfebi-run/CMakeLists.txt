@@ -32,6 +32,16 @@ if(CFEBI_BUILD_TESTS)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_sample.cmake)
     set_tests_properties(cfebi-run.${sample} PROPERTIES LABELS example TIMEOUT 300)
   endforeach()
+  # Symmetry: the two-hemisphere case (planes x = 0 and y = 0, the hemispheres mirror twins in
+  # y = 0; a bending mode of one body, a coupling, a combined mode) solved with "auto" equals the
+  # same case with "symmetry": "none" to 1e-9 (measured ≤ 2e-14 by tests/coupled/test_symmetric_system).
+  add_test(NAME cfebi-run.symmetry
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/two_bodies_modes.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/symmetry
+                   "-DCHECK_ARGS=--frequencies;1;--headings;2;--bodies;2;--modes;14"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_symmetry.cmake)
+  set_tests_properties(cfebi-run.symmetry PROPERTIES LABELS example TIMEOUT 300)
   add_test(NAME cfebi-run.mesh_file
            COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/hemisphere.json

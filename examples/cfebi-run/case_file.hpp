@@ -84,6 +84,9 @@ struct Case {
   std::vector<std::array<double, 3>> field_points;
   std::vector<CombinedSpec> combined_modes;
   std::vector<CouplingSpec> couplings;
+  /// "symmetry": "auto" (default: every mirror plane of the arrangement), "none", "x" (the plane
+  /// x = 0), "y" (y = 0) or "xy" (both)
+  std::string symmetry = "auto";
 };
 
 namespace detail {
@@ -505,7 +508,13 @@ inline Case parse_case(const std::string& text)
       c.couplings.push_back(s);
     }
   }
-  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output, combined_modes, couplings");
+  if (top.has("symmetry")) {
+    c.symmetry = top.string("symmetry");
+    if (c.symmetry != "auto" && c.symmetry != "none" && c.symmetry != "x" && c.symmetry != "y" && c.symmetry != "xy")
+      Reader::fail("symmetry", "unknown value " + quote(c.symmetry) + " (auto, none, x, y or xy)");
+  }
+  top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output, combined_modes, couplings, "
+             "symmetry");
 
   // -- checks that need several keys: the body in the water, the box around the body ----------
   for (const BodySpec& b : c.bodies) {

@@ -283,10 +283,11 @@ BodyPlan read_mesh_body(const BodySpec& b, const Case& c, const std::filesystem:
     throw CaseError(b.where + ".mesh: " + path.string() + ": " + e.what());
   }
   std::set<int> body_ids, box_ids;
+  bool plane_x = false, plane_y = false;
   for (const auto& f : m.boundary_faces) {
     if (f.tag.kind == mesh::BoundaryKind::body) body_ids.insert(f.tag.body);
-    if (f.tag.kind == mesh::BoundaryKind::symmetry_x || f.tag.kind == mesh::BoundaryKind::symmetry_y)
-      throw CaseError(b.where + ".mesh: " + path.string() + " has symmetry planes; cfebi-run needs the full domain");
+    plane_x = plane_x || f.tag.kind == mesh::BoundaryKind::symmetry_x;
+    plane_y = plane_y || f.tag.kind == mesh::BoundaryKind::symmetry_y;
     if (f.tag.kind == mesh::BoundaryKind::box_face || f.tag.kind == mesh::BoundaryKind::free_surface ||
         f.tag.kind == mesh::BoundaryKind::seabed)
       box_ids.insert(f.tag.body);
@@ -295,6 +296,14 @@ BodyPlan read_mesh_body(const BodySpec& b, const Case& c, const std::filesystem:
     throw CaseError(b.where + ".mesh: " + path.string() +
                     " must hold exactly one body (body:<b>) and its box (box:<b>:..., free_surface:<b>) with the same id");
   for (auto& f : m.boundary_faces) f.tag.body = id;
+  // A half or quarter mesh (physical groups symmetry_x / symmetry_y) stands for its mirror completion.
+  try {
+    if (plane_x && plane_y) m = symmetry::mirror_complete<symmetry::TwoPlanes>(m).mesh;
+    else if (plane_x) m = symmetry::mirror_complete<symmetry::ReflectionX>(m).mesh;
+    else if (plane_y) m = symmetry::mirror_complete<symmetry::ReflectionY>(m).mesh;
+  } catch (const std::exception& e) {
+    throw CaseError(b.where + ".mesh: " + path.string() + ": " + e.what());
+  }
   BodyPlan p;
   try {
     mesh::check_mesh(m);
@@ -441,6 +450,11 @@ hydro::Study<E> make_study(const Case& c, const std::vector<BodyPlan>& plans, co
     s.couplings.push_back(std::move(cp));
   }
   s.pressures = pressures;
+  s.symmetry = c.symmetry == "none" ? hydro::SymmetryChoice::none
+               : c.symmetry == "x"  ? hydro::SymmetryChoice::x
+               : c.symmetry == "y"  ? hydro::SymmetryChoice::y
+               : c.symmetry == "xy" ? hydro::SymmetryChoice::xy
+                                    : hydro::SymmetryChoice::automatic;
   for (const auto& x : c.field_points) s.field_points.push_back({x[0], x[1], x[2]});
   // the modes and the combined modes' labels, named by their keys
   for (std::size_t k = 0; k < c.combined_modes.size(); ++k) {
@@ -593,7 +607,9 @@ int run(const Options& opt)
   try {
     model = hydro::prepare_study(study);
   } catch (const cfebi::invalid_argument& e) {
-    throw CaseError(e.what());
+    const std::string what = e.what();
+    const auto at = what.find("symmetry \"");
+    throw CaseError(at == std::string::npos ? what : "symmetry: " + what.substr(at + 9));
   }
   const std::vector<std::string>& modes = model.labels;
   const int n_modes = static_cast<int>(modes.size());
@@ -622,8 +638,9 @@ int run(const Options& opt)
     std::fprintf(stderr, "cfebi-run: [%d/%zu] omega = %.6g rad/s, k = %.6g 1/m: %.1f s\n", i + 1, freq.size(), f.omega(),
                  f.wavenumber(), seconds);
   });
-  std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J), sweep %.1f s\n", result.timing.setup_s, result.n_nodes,
-               result.n_jump_nodes, result.timing.sweep_s);
+  std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J; symmetry %s, %d nodes solved per irrep), sweep %.1f s\n",
+               result.timing.setup_s, result.n_nodes, result.n_jump_nodes, std::string(hydro::to_string(result.symmetry)).c_str(),
+               result.n_solved_nodes, result.timing.sweep_s);
   const auto& results = result.results;
 
   // -- output ---------------------------------------------------------------------------------
@@ -683,6 +700,7 @@ int run(const Options& opt)
   out["motions_re"] = mre;
   out["motions_im"] = mim;
   out["timing"] = json{{"setup_s", result.timing.setup_s}, {"sweep_s", result.timing.sweep_s}, {"frequency_s", result.timing.frequency_s}};
+  out["symmetry"] = std::string(hydro::to_string(result.symmetry));
   out["irregular_frequency_warnings"] = warn;
   out["rho"] = c.rho;
   out["g"] = c.g;

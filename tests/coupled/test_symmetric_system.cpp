@@ -10,6 +10,7 @@
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/study.hpp>
 #include <cfebi/mesh/shapes.hpp>
 #include <cfebi/symmetry.hpp>
 
@@ -173,4 +174,45 @@ TEST_CASE("Symmetric solve: CoupledSolver's Symmetry slot, the mesh guard and th
   CHECK(relative_difference(r.excitation, u.excitation) <= 1e-5);
   const auto p = solver.pressures(r);
   CHECK(p.n_points() > 0);
+}
+
+TEST_CASE("Symmetric solve through hydro::Study: automatic planes equal symmetry none to round-off, motions "
+          "included; a plane the arrangement lacks is refused naming the body",
+          "[coupled][symmetry][study]")
+{
+  // A truncated cylinder (two planes) beside a barge on the x axis: the arrangement has y = 0 only.
+  const hydro::WaveConditions water{1.0, 1.0, inf};
+  mesh::ShapeOptions o;
+  o.level = 1;
+  hydro::Study<Hex20> s;
+  s.water = water;
+  o.placement = {-1.6, 0.0, 0.0, 0};
+  s.bodies.emplace_back();
+  s.bodies.back().name = "barge";
+  s.bodies.back().mesh = mesh::barge<Hex20>(1.6, 1.0, 0.5, o);
+  o.placement = {1.4, 0.0, 0.0, 1};
+  o.box = {1.0, 1.0, 0.0};
+  o.domain = mesh::Domain::half_y;  // a half mesh is mirror-completed by the study
+  s.bodies.emplace_back();
+  s.bodies.back().name = "cylinder";
+  s.bodies.back().mesh = mesh::truncated_cylinder<Hex20>(0.6, 0.5, o);
+  s.frequencies = {hydro::Frequency::from_nu(0.9, water)};
+  s.headings = {0.0, pi / 6};
+
+  const hydro::StudyResult automatic = hydro::solve_study(s);
+  CHECK(automatic.symmetry == hydro::SymmetryChoice::y);
+  CHECK(automatic.n_solved_nodes < 0.6 * automatic.n_nodes);  // the plane y = 0 is shared
+  s.symmetry = hydro::SymmetryChoice::none;
+  const hydro::StudyResult none = hydro::solve_study(s);
+  CHECK(none.symmetry == hydro::SymmetryChoice::none);
+  CHECK(none.n_nodes == automatic.n_nodes);
+  const auto& ra = automatic.results[0];
+  const auto& rn = none.results[0];
+  CHECK(relative_difference(ra.added_mass, rn.added_mass) <= 1e-9);
+  CHECK(relative_difference(ra.damping, rn.damping) <= 1e-9);
+  CHECK(relative_difference(ra.excitation, rn.excitation) <= 1e-9);
+  CHECK(relative_difference(automatic.motions[0], none.motions[0]) <= 1e-9);
+
+  s.symmetry = hydro::SymmetryChoice::x;
+  CHECK_THROWS_WITH(hydro::prepare_study(s), Catch::Contains("not symmetric about x = 0: barge breaks it"));
 }

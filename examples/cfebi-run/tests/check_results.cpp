@@ -92,7 +92,8 @@ int main(int argc, char** argv)
   // -- the keys of the case-file interface (docs/case-file.md), exactly ------------------------
   const std::set<std::string> keys{"omega", "wavenumber", "headings_deg", "modes", "added_mass", "damping",
                                    "excitation_re", "excitation_im", "excitation_haskind_re", "excitation_haskind_im",
-                                   "motions_re", "motions_im", "timing", "irregular_frequency_warnings", "rho", "g", "depth"};
+                                   "motions_re", "motions_im", "symmetry", "timing", "irregular_frequency_warnings", "rho", "g",
+                                   "depth"};
   std::set<std::string> present;
   for (const auto& [k, v] : r.items()) present.insert(k);
   check(present == keys, "results.json has exactly the documented keys");
@@ -112,6 +113,8 @@ int main(int argc, char** argv)
   check(r["timing"].is_object() && r["timing"]["setup_s"].is_number() && r["timing"]["sweep_s"].is_number() &&
             shape_is(r["timing"]["frequency_s"], {nf}),
         "timing: setup_s, sweep_s, frequency_s (one per frequency)");
+  check(r["symmetry"] == "none" || r["symmetry"] == "x" || r["symmetry"] == "y" || r["symmetry"] == "xy",
+        "symmetry: none, x, y or xy");
   check(r["irregular_frequency_warnings"].is_array(), "irregular_frequency_warnings is a list");
   check(r["rho"].is_number() && r["g"].is_number() && (r["depth"].is_number() || r["depth"] == "infinite"), "rho, g, depth");
   if (failures) return 1;
@@ -143,6 +146,37 @@ int main(int argc, char** argv)
         std::snprintf(line, sizeof line, "ka = %g: %s/(rho 2/3 pi a^3%s) = %.5f, Hulme %.4f, error %.2e (limit %.2e)", ka, what[k],
                       k % 2 ? " omega" : "", got[k], ref[k], e, tol);
         check(e <= tol, line);
+      }
+    } else if (a == "--symmetry" && i + 1 < argc) {
+      const std::string want = argv[++i];
+      check(r["symmetry"] == want, "symmetry is \"" + want + "\" (results.json: " + r["symmetry"].dump() + ")");
+    } else if (a == "--same-as" && i + 2 < argc) {
+      // every matrix and vector of another results.json of the same case, to tol of its largest entry
+      std::ifstream other_in(argv[i + 1]);
+      const double tol = std::atof(argv[i + 2]);
+      i += 2;
+      check(static_cast<bool>(other_in), std::string("--same-as: cannot open ") + argv[i - 1]);
+      if (!other_in) continue;
+      nlohmann::json o;
+      other_in >> o;
+      auto flat = [](const nlohmann::json& v, std::vector<double>& out, auto&& self) -> void {
+        if (v.is_array())
+          for (const auto& e : v) self(e, out, self);
+        else
+          out.push_back(v.get<double>());
+      };
+      for (const char* k : {"added_mass", "damping", "excitation_re", "excitation_im", "excitation_haskind_re",
+                            "excitation_haskind_im", "motions_re", "motions_im"}) {
+        std::vector<double> u, v;
+        flat(r[k], u, flat);
+        flat(o[k], v, flat);
+        double scale = 0, worst = 0;
+        for (double e : v) scale = std::max(scale, std::abs(e));
+        for (std::size_t j = 0; j < std::min(u.size(), v.size()); ++j) worst = std::max(worst, std::abs(u[j] - v[j]));
+        char line[200];
+        std::snprintf(line, sizeof line, "%s equals the other run's: max difference %.2e of the largest entry (limit %.1e)", k,
+                      scale > 0 ? worst / scale : 1.0, tol);
+        check(u.size() == v.size() && scale > 0 && worst <= tol * scale, line);
       }
     } else if (a == "--combination" && i + 5 < argc) {
       // mode m = ca (mode p) + cb (mode q) in A, B (rows and columns), X, X_Haskind and the motions

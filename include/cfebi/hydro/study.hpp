@@ -18,6 +18,13 @@
 ///   const hydro::StudyResult r = hydro::solve_study(s);   // or prepare_study(s), then solve_study(s, model)
 ///   r.motions[f](h, 2);        // heave RAO of body 0 at frequency f, heading h
 ///
+/// Symmetry (Study::symmetry, default automatic): the planes x = 0, y = 0 of which the whole
+/// arrangement is its own mirror image are found from the combined mesh (symmetry::find_mirror),
+/// the fundamental part is cut from it (symmetry::fundamental_part; bodies mapped onto each other
+/// are mirror twins) and solved irrep by irrep (SymmetricCoupledSystem); every result is that of
+/// the mirror-completed problem, equal to the unreduced solve of that mesh to round-off. Half and
+/// quarter body meshes (faces tagged symmetry_x / symmetry_y) are mirror-completed first.
+///
 /// Mode order: ModeSet (rigid modes of every body, then the generalised modes body by body, then
 /// the combined modes). Bodies keep the order given; their BoundaryTag::body ids must be distinct.
 
@@ -34,14 +41,20 @@
 #include <cfebi/hydro/waves.hpp>
 #include <cfebi/mesh/quality.hpp>
 #include <cfebi/mesh/shapes.hpp>
+#include <cfebi/symmetry.hpp>
+#include <cfebi/symmetry/mirror_mesh.hpp>
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -78,6 +91,26 @@ struct CombinedMode {
   std::vector<std::pair<std::string, double>> of;
 };
 
+/// Which mirror planes a study uses: `automatic` takes every plane (x = 0, y = 0) of which the
+/// whole arrangement — the bodies' meshes and boxes — is its own mirror image; `x`, `y`, `xy`
+/// ask for those planes (an error if the arrangement does not have them); `none` solves the whole
+/// mesh (the mirror completion of the fundamental part if the arrangement has planes, so that
+/// `none` and the reduced solve agree to round-off). The loads of every mode are projected onto
+/// every irrep, so reference points, mass properties and generalised modes need no symmetry.
+enum class SymmetryChoice : std::uint8_t { automatic, none, x, y, xy };
+
+constexpr std::string_view to_string(SymmetryChoice c)
+{
+  switch (c) {
+    case SymmetryChoice::automatic: return "auto";
+    case SymmetryChoice::none: return "none";
+    case SymmetryChoice::x: return "x";
+    case SymmetryChoice::y: return "y";
+    case SymmetryChoice::xy: return "xy";
+  }
+  return "unknown";
+}
+
 template <class E>
 struct Study {
   WaveConditions water;
@@ -86,6 +119,7 @@ struct Study {
   std::vector<double> headings{0.0};   ///< radians, direction of propagation from +x toward +y
   std::vector<CombinedMode> combined_modes;
   std::vector<Coupling> couplings;
+  SymmetryChoice symmetry = SymmetryChoice::automatic;
   bool pressures = false;                  ///< also the body pressures of every frequency
   std::vector<mesh::Point3> field_points;  ///< also the wave field there (hydro::FluidField)
 };
@@ -107,6 +141,8 @@ struct StudyModel {
   std::vector<char> floating;              ///< per body: free to move
   std::vector<Eigen::Matrix3d> inertia;    ///< per body: the inertia tensor about G used (zero if fixed)
   MotionModel motion_model;                ///< M, C, C_ext, B_ext over the independent modes
+  SymmetryChoice mirror_planes = SymmetryChoice::none;  ///< the planes the arrangement has (none, x, y, xy)
+  SymmetryChoice symmetry = SymmetryChoice::none;       ///< the planes the solve uses (none, x, y, xy)
 };
 
 struct StudyResult {
@@ -116,11 +152,37 @@ struct StudyResult {
   std::vector<Eigen::MatrixXcd> motions;   ///< per frequency: n_headings × n_modes, per unit wave amplitude
   std::vector<BodyPressures> pressures;    ///< per frequency, when asked
   std::vector<FieldValues> field;          ///< per frequency, when asked
-  int n_nodes = 0, n_jump_nodes = 0;
+  int n_nodes = 0, n_jump_nodes = 0;      ///< of the whole problem (the potentials' numbering)
+  int n_solved_nodes = 0;                  ///< of the mesh each irrep is solved on (n_nodes without symmetry)
+  SymmetryChoice symmetry = SymmetryChoice::none;  ///< the planes used (none, x, y, xy)
   StudyTiming timing;
 };
 
 namespace detail {
+
+constexpr SymmetryChoice planes(bool x, bool y)
+{
+  return x && y ? SymmetryChoice::xy : x ? SymmetryChoice::x : y ? SymmetryChoice::y : SymmetryChoice::none;
+}
+
+/// A body mesh of the whole fluid region: a half or quarter mesh (BodyMesh::domain, planes tagged
+/// symmetry_x / symmetry_y) is mirror-completed.
+template <class E>
+mesh::BodyMesh<E> whole(const mesh::BodyMesh<E>& b)
+{
+  bool x = false, y = false;
+  for (const auto& f : b.mesh.boundary_faces) {
+    x = x || f.tag.kind == mesh::BoundaryKind::symmetry_x;
+    y = y || f.tag.kind == mesh::BoundaryKind::symmetry_y;
+  }
+  if (!x && !y) return b;
+  mesh::BodyMesh<E> out = b;
+  if (x && y) out.mesh = symmetry::mirror_complete<symmetry::TwoPlanes>(b.mesh).mesh;
+  else if (x) out.mesh = symmetry::mirror_complete<symmetry::ReflectionX>(b.mesh).mesh;
+  else out.mesh = symmetry::mirror_complete<symmetry::ReflectionY>(b.mesh).mesh;
+  out.domain = mesh::Domain::full;
+  return out;
+}
 
 inline std::string body_name(const std::string& name, int b)
 {
@@ -173,7 +235,7 @@ StudyModel<E> prepare_study(const Study<E>& s)
   const ModeSet& modes = out.modes;
 
   std::vector<mesh::BodyMesh<E>> parts;
-  for (const auto& b : s.bodies) parts.push_back(b.mesh);
+  for (const auto& b : s.bodies) parts.push_back(detail::whole(b.mesh));
   out.mesh = mesh::combine(parts);
   const mesh::Mesh<E>& combined = out.mesh;
   mesh::check_mesh(combined);
@@ -201,18 +263,19 @@ StudyModel<E> prepare_study(const Study<E>& s)
     const int n = static_cast<int>(idx.size());
     detail::check_square(body.external_stiffness, n, false, name + ": external_stiffness");
     detail::check_square(body.external_damping, n, true, name + ": external_damping");
-    CFEBI_REQUIRE(body.fixed || bodies_on_seabed(body.mesh.mesh).empty(),
+    const mesh::Mesh<E>& whole = parts[static_cast<std::size_t>(b)].mesh;
+    CFEBI_REQUIRE(body.fixed || bodies_on_seabed(whole).empty(),
                   name << " stands on the seabed: it cannot float (make it fixed)");
     if (body.fixed) continue;
     MassProperties mp;
     mp.mass = body.mass;
     mp.centre_of_gravity = body.centre_of_gravity;
     mp.reference_point = modes.reference_points()[static_cast<std::size_t>(b)];
-    const Hydrostatics h = hydrostatics(body.mesh.mesh, s.water.density, s.water.gravity, {{body.mesh.body, mp}}).at(0);
+    const Hydrostatics h = hydrostatics(whole, s.water.density, s.water.gravity, {{body.mesh.body, mp}}).at(0);
     out.hydrostatics[static_cast<std::size_t>(b)] = h;
     out.floating[static_cast<std::size_t>(b)] = 1;
     const Eigen::Matrix3d inertia = body.inertia ? *body.inertia
-                                                 : submerged_volume_inertia(body.mesh.mesh, body.mesh.body, h.mass, h.centre_of_gravity);
+                                                 : submerged_volume_inertia(whole, body.mesh.body, h.mass, h.centre_of_gravity);
     out.inertia[static_cast<std::size_t>(b)] = inertia;
     const Eigen::Matrix<double, 6, 6> m6 = rigid_body_mass(h.mass, h.centre_of_gravity, inertia, h.reference_point);
     for (int r = 0; r < 6; ++r)
@@ -255,6 +318,25 @@ StudyModel<E> prepare_study(const Study<E>& s)
                                        << ", which is fixed");
   if (!s.field_points.empty()) FluidField<E>(combined, bie::extract_surface(combined)).classify(s.field_points, s.water.depth);
 
+  // -- symmetry: the planes of the arrangement, and those asked for
+  std::array<symmetry::MirrorMatch, 2> match{symmetry::find_mirror(combined, 0), symmetry::find_mirror(combined, 1)};
+  out.mirror_planes = detail::planes(match[0].symmetric, match[1].symmetric);
+  if (s.symmetry == SymmetryChoice::automatic) {
+    out.symmetry = out.mirror_planes;
+  } else if (s.symmetry != SymmetryChoice::none) {
+    const bool want_x = s.symmetry != SymmetryChoice::y, want_y = s.symmetry != SymmetryChoice::x;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!(axis == 0 ? want_x : want_y) || match[static_cast<std::size_t>(axis)].symmetric) continue;
+      const auto& m = match[static_cast<std::size_t>(axis)];
+      const auto at = std::find(ids.begin(), ids.end(), m.breaking_body);
+      const std::string who = at == ids.end() ? std::string("the arrangement")
+                                              : detail::body_name(s.bodies[static_cast<std::size_t>(at - ids.begin())].name,
+                                                                  static_cast<int>(at - ids.begin()));
+      CFEBI_REQUIRE(false, "symmetry \"" << to_string(s.symmetry) << "\": the arrangement is not symmetric about "
+                                          << "xy"[axis] << " = 0: " << who << " breaks it (" << m.reason << ")");
+    }
+    out.symmetry = s.symmetry;
+  }
   return out;
 }
 
@@ -272,11 +354,10 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
   const ModeSet& modes = model.modes;
   const MotionModel& mm = model.motion_model;
   const mesh::Mesh<E>& combined = model.mesh;
-  // -- the sweep
-  auto sweep = [&]<class Green>(std::type_identity<Green>) {
-    const hydro::CoupledSystem<E> system(combined, bie::singular_model(make_green<Green>(s.frequencies.front())));
+  // -- the sweep, on the system `system` (its mesh() numbers the potentials)
+  auto sweep = [&]<class Green>(std::type_identity<Green>, const auto& system) {
     (void)system.condensation_info();  // the frequency-independent condensation belongs to the setup
-    out.n_nodes = combined.n_nodes();
+    out.n_nodes = system.mesh().n_nodes();
     out.n_jump_nodes = system.surface().n_potential();
     out.timing.setup_s = since(t0);
     const auto t_sweep = Clock::now();
@@ -287,15 +368,48 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
       out.results.push_back(solve_frequency(system, g, f, s.headings, modes));
       const FrequencyResult& r = out.results.back();
       out.motions.push_back(solve_motions(mm, r));
-      if (s.pressures) out.pressures.push_back(body_pressures(combined, r));
-      if (!s.field_points.empty()) out.field.push_back(FluidField<E>(system).evaluate(r, g, s.field_points));
+      if (s.pressures) out.pressures.push_back(body_pressures(system.mesh(), r));
+      if (!s.field_points.empty())
+        out.field.push_back(FluidField<E>(system.mesh(), system.surface()).evaluate(r, g, s.field_points));
       out.timing.frequency_s.push_back(since(t));
       if (progress) progress(static_cast<int>(i), out.timing.frequency_s.back());
     }
     out.timing.sweep_s = since(t_sweep);
   };
-  if (std::isfinite(s.water.depth)) sweep(std::type_identity<green::FiniteDepthGreen>{});
-  else sweep(std::type_identity<green::InfiniteDepthGreen>{});
+  // -- the system: reduced by the planes used, or the whole (mirror-completed) problem
+  auto with_group = [&]<class Green, class G>(std::type_identity<Green> green_type, std::type_identity<G>) {
+    const bie::SingularModel sm = bie::singular_model(make_green<Green>(s.frequencies.front()));
+    if constexpr (G::order == 1) {
+      const CoupledSystem<E> system(combined, sm);
+      out.n_solved_nodes = combined.n_nodes();
+      sweep(green_type, system);
+    } else {
+      const mesh::Mesh<E> fundamental = symmetry::fundamental_part<G>(combined);
+      const auto bodies = symmetry::mesh_body_permutation<G>(combined);
+      out.n_solved_nodes = fundamental.n_nodes();
+      if (model.symmetry != SymmetryChoice::none) {
+        const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies);
+        sweep(green_type, system);
+      } else {
+        const auto problem = mirror_completed_problem<G>(fundamental, bodies);
+        const CoupledSystem<E> system(problem.mesh(), problem.surface(), sm);
+        out.n_solved_nodes = problem.mesh().n_nodes();
+        sweep(green_type, system);
+      }
+    }
+  };
+  out.symmetry = model.symmetry;
+  const SymmetryChoice planes = model.symmetry != SymmetryChoice::none ? model.symmetry : model.mirror_planes;
+  auto with_green = [&]<class Green>(std::type_identity<Green> green_type) {
+    switch (planes) {
+      case SymmetryChoice::x: with_group(green_type, std::type_identity<symmetry::ReflectionX>{}); break;
+      case SymmetryChoice::y: with_group(green_type, std::type_identity<symmetry::ReflectionY>{}); break;
+      case SymmetryChoice::xy: with_group(green_type, std::type_identity<symmetry::TwoPlanes>{}); break;
+      default: with_group(green_type, std::type_identity<symmetry::Trivial>{}); break;
+    }
+  };
+  if (std::isfinite(s.water.depth)) with_green(std::type_identity<green::FiniteDepthGreen>{});
+  else with_green(std::type_identity<green::InfiniteDepthGreen>{});
   return out;
 }
 

@@ -46,6 +46,41 @@
 
 namespace cfebi::hydro {
 
+/// The whole problem a fundamental mesh stands for: the mirror-completed mesh and the mirror
+/// completion of the fundamental S_J surface, whose potential nodes point at the full mesh's
+/// nodes. CoupledSystem(problem.mesh(), problem.surface(), …) is the unreduced solve that
+/// SymmetricCoupledSystem equals to round-off.
+template <symmetry::SymmetryGroup G, class E>
+struct MirrorCompletedProblem {
+  symmetry::MirroredMesh<G, E> mirrored;
+  bie::MirrorCompletion<G, typename E::FaceElement> completion;
+  const mesh::Mesh<E>& mesh() const { return mirrored.mesh; }
+  const bie::BoundarySurface<typename E::FaceElement>& surface() const { return completion.surface; }
+};
+
+template <symmetry::SymmetryGroup G, class E>
+MirrorCompletedProblem<G, E> mirror_completed_problem(const mesh::Mesh<E>& fundamental,
+                                                      const bie::BoundarySurface<typename E::FaceElement>& fundamental_surface,
+                                                      const symmetry::BodyPermutation<G>& bodies = {})
+{
+  MirrorCompletedProblem<G, E> p{symmetry::mirror_complete<G>(fundamental, bodies),
+                                 bie::mirror_completion<G>(fundamental_surface, bodies)};
+  auto& s = p.completion.surface;
+  for (int g = 0; g < G::order; ++g)
+    for (int j = 0; j < fundamental_surface.n_potential(); ++j)
+      s.mesh_node[static_cast<std::size_t>(p.completion.potential[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)])] =
+          p.mirrored.node[static_cast<std::size_t>(g)][static_cast<std::size_t>(fundamental_surface.mesh_node[static_cast<std::size_t>(j)])];
+  return p;
+}
+
+/// The same from the fundamental mesh alone (its S_J surface extracted).
+template <symmetry::SymmetryGroup G, class E>
+MirrorCompletedProblem<G, E> mirror_completed_problem(const mesh::Mesh<E>& fundamental,
+                                                      const symmetry::BodyPermutation<G>& bodies = {})
+{
+  return mirror_completed_problem<G>(fundamental, bie::extract_surface(fundamental), bodies);
+}
+
 template <class E, symmetry::SymmetryGroup G, class VolumeRule = fem::DefaultRule<E>,
           class FaceRule = fem::DefaultRule<typename E::FaceElement>>
 class SymmetricCoupledSystem {
@@ -65,25 +100,18 @@ class SymmetricCoupledSystem {
   SymmetricCoupledSystem(const mesh::Mesh<E>& fundamental, const bie::SingularModel& model,
                          const symmetry::BodyPermutation<G>& bodies = {}, SolveStrategy strategy = SolveStrategy::frontal)
       : fundamental_(fundamental),
-        mirrored_(symmetry::mirror_complete<G>(fundamental, bodies)),
+        fundamental_surface_(bie::extract_surface(fundamental)),
+        problem_(mirror_completed_problem<G>(fundamental, fundamental_surface_, bodies)),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(fundamental)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(fundamental, mesh::BoundaryKind::free_surface)),
-        fundamental_surface_(bie::extract_surface(fundamental)),
         static_(bie::symmetrized_static_operators<G>(fundamental_surface_, model)),
-        completion_(bie::mirror_completion<G>(fundamental_surface_, bodies)),
         strategy_(strategy)
   {
-    // The full surface's potential nodes are nodes of the full mesh.
-    auto& s = completion_.surface;
-    for (int g = 0; g < G::order; ++g)
-      for (int j = 0; j < fundamental_surface_.n_potential(); ++j)
-        s.mesh_node[static_cast<std::size_t>(completion_.potential[static_cast<std::size_t>(g)][static_cast<std::size_t>(j)])] =
-            mirrored_.node[static_cast<std::size_t>(g)]
-                          [static_cast<std::size_t>(fundamental_surface_.mesh_node[static_cast<std::size_t>(j)])];
+    const auto& s = problem_.completion.surface;
     flux_origin_.assign(static_cast<std::size_t>(s.n_flux()), {-1, -1});
     for (int g = G::order - 1; g >= 0; --g)  // the identity last: fixed unknowns keep (e, i)
       for (int i = 0; i < fundamental_surface_.n_flux(); ++i)
-        flux_origin_[static_cast<std::size_t>(completion_.flux[static_cast<std::size_t>(g)][static_cast<std::size_t>(i)])] = {g, i};
+        flux_origin_[static_cast<std::size_t>(problem_.completion.flux[static_cast<std::size_t>(g)][static_cast<std::size_t>(i)])] = {g, i};
     for (int chi = 0; chi < G::order; ++chi) {
       auto& irrep = irreps_[static_cast<std::size_t>(chi)];
       irrep.dirichlet = symmetry::dirichlet_nodes<G>(fundamental, chi);
@@ -96,13 +124,13 @@ class SymmetricCoupledSystem {
   }
 
   /// The mirror-completed mesh and S_J surface: the numbering of every full-problem output.
-  const mesh::Mesh<E>& mesh() const { return mirrored_.mesh; }
-  const bie::BoundarySurface<Face>& surface() const { return completion_.surface; }
+  const mesh::Mesh<E>& mesh() const { return problem_.mirrored.mesh; }
+  const bie::BoundarySurface<Face>& surface() const { return problem_.completion.surface; }
   /// The fundamental mesh and surface the irreps are solved on.
   const mesh::Mesh<E>& fundamental_mesh() const { return fundamental_; }
   const bie::BoundarySurface<Face>& fundamental_surface() const { return fundamental_surface_; }
-  const symmetry::MirroredMesh<G, E>& mirrored() const { return mirrored_; }
-  const bie::MirrorCompletion<G, Face>& completion() const { return completion_; }
+  const symmetry::MirroredMesh<G, E>& mirrored() const { return problem_.mirrored; }
+  const bie::MirrorCompletion<G, Face>& completion() const { return problem_.completion; }
   SolveStrategy strategy() const { return strategy_; }
 
   /// The statistics of irrep χ's condensation (the first irrep's by default).
@@ -132,14 +160,14 @@ class SymmetricCoupledSystem {
       Eigen::MatrixXcd projected = Eigen::MatrixXcd::Zero(n, m);
       for (int gi = 0; gi < G::order; ++gi) {
         const double c = symmetry::character<G>(chi, gi);
-        const auto& map = mirrored_.node[static_cast<std::size_t>(gi)];
+        const auto& map = problem_.mirrored.node[static_cast<std::size_t>(gi)];
         for (int j = 0; j < n; ++j) projected.row(j) += c * loads.row(map[static_cast<std::size_t>(j)]);
       }
       for (int j = 0; j < n; ++j) {
         if (irrep.is_dirichlet[static_cast<std::size_t>(j)])
           projected.row(j).setZero();
         else
-          projected.row(j) /= static_cast<double>(G::order * mirrored_.stabiliser[static_cast<std::size_t>(j)]);
+          projected.row(j) /= static_cast<double>(G::order * problem_.mirrored.stabiliser[static_cast<std::size_t>(j)]);
       }
       std::vector<int> active;
       for (int c = 0; c < m; ++c) {
@@ -168,7 +196,7 @@ class SymmetricCoupledSystem {
     // The inverse combination: value(g x_j) = Σ_χ χ(g) value_χ(x_j).
     Eigen::MatrixXcd full = Eigen::MatrixXcd::Zero(mesh().n_nodes(), m);
     for (int k = 0; k < mesh().n_nodes(); ++k) {
-      const auto [gi, j] = mirrored_.origin[static_cast<std::size_t>(k)];
+      const auto [gi, j] = problem_.mirrored.origin[static_cast<std::size_t>(k)];
       for (int chi = 0; chi < G::order; ++chi)
         full.row(k) += static_cast<double>(symmetry::character<G>(chi, gi)) * phi[static_cast<std::size_t>(chi)].row(j);
     }
@@ -227,12 +255,11 @@ class SymmetricCoupledSystem {
   }
 
   const mesh::Mesh<E>& fundamental_;
-  symmetry::MirroredMesh<G, E> mirrored_;
+  bie::BoundarySurface<Face> fundamental_surface_;
+  MirrorCompletedProblem<G, E> problem_;
   Eigen::SparseMatrix<double> stiffness_;
   Eigen::SparseMatrix<double> surface_mass_;
-  bie::BoundarySurface<Face> fundamental_surface_;
   bie::SymmetrizedStaticOperators<G, Face> static_;
-  bie::MirrorCompletion<G, Face> completion_;
   std::vector<std::pair<int, int>> flux_origin_;  // full flux unknown → (g, fundamental unknown)
   SolveStrategy strategy_;
   std::array<Irrep, static_cast<std::size_t>(G::order)> irreps_;

@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <string>
 #include <tuple>
 #include <vector>
 
@@ -184,6 +185,202 @@ MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation
       full.boundary_faces.push_back(image);
     }
   }
+  return out;
+}
+
+/// Whether a whole mesh is its own image in the mirror x = 0 (axis 0) or y = 0 (axis 1), and
+/// if so which body (and box) each body id maps onto. Nodes, elements (by centroid) and tagged
+/// boundary faces must all have images, a face's image carrying the same kind of tag (box faces
+/// with the mirrored BoxFace) and one id always mapping onto one id.
+struct MirrorMatch {
+  bool symmetric = false;
+  int breaking_body = -1;    ///< the tag id of a body (or box) whose faces have no image, or −1
+  std::string reason;        ///< why not, for a message
+  std::map<int, int> image;  ///< body / box id → the id of its mirror image
+};
+
+namespace detail {
+using LatticeKey = std::tuple<long long, long long, long long>;
+inline LatticeKey lattice_key(const Point3& p, double lattice)
+{
+  return {std::llround(p[0] / lattice), std::llround(p[1] / lattice), std::llround(p[2] / lattice)};
+}
+template <class E>
+double mesh_scale(const mesh::Mesh<E>& m)
+{
+  double scale = 0;
+  for (const auto& p : m.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  return std::max(scale, 1e-300);
+}
+template <class Points>
+Point3 centroid(const Points& x)
+{
+  Point3 c{0, 0, 0};
+  for (const auto& p : x)
+    for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(x.size());
+  return c;
+}
+}  // namespace detail
+
+template <class E>
+MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
+{
+  CFEBI_REQUIRE(axis == 0 || axis == 1, "find_mirror: axis " << axis << " is neither 0 (x = 0) nor 1 (y = 0)");
+  const Operation op = axis == 0 ? Operation{-1, 1} : Operation{1, -1};
+  const double lattice = 1e-9 * detail::mesh_scale(m);
+  MirrorMatch out;
+  const char plane = "xy"[axis];
+  // boundary faces, body by body first, so that the message can name the body
+  struct FaceInfo {
+    mesh::BoundaryKind kind;
+    int id;
+    mesh::BoxFace box_face;
+  };
+  std::map<detail::LatticeKey, FaceInfo> faces;
+  std::vector<std::pair<Point3, FaceInfo>> list;
+  for (const auto& f : m.boundary_faces) {
+    if (f.tag.kind == mesh::BoundaryKind::symmetry_x || f.tag.kind == mesh::BoundaryKind::symmetry_y) {
+      out.reason = "it is already a half or quarter mesh (faces tagged " + std::string(mesh::to_string(f.tag.kind)) + ")";
+      return out;
+    }
+    std::vector<Point3> x;
+    for (int n : m.face_nodes(f)) x.push_back(m.nodes[static_cast<std::size_t>(n)]);
+    const Point3 c = detail::centroid(x);
+    const FaceInfo info{f.tag.kind, f.tag.body, f.tag.box_face};
+    faces.emplace(detail::lattice_key(c, lattice), info);
+    list.emplace_back(c, info);
+  }
+  for (const auto& [c, info] : list) {
+    const auto it = faces.find(detail::lattice_key(op.apply(c), lattice));
+    const bool has_id = info.kind != mesh::BoundaryKind::other;
+    const bool found = it != faces.end() && it->second.kind == info.kind &&
+                       (info.kind != mesh::BoundaryKind::box_face || it->second.box_face == detail::mirrored_box_face(op, info.box_face));
+    if (!found) {
+      out.breaking_body = has_id ? info.id : -1;
+      out.reason = "the " + std::string(mesh::to_string(info.kind)) + " face at (" + std::to_string(c[0]) + ", " +
+                   std::to_string(c[1]) + ", " + std::to_string(c[2]) + ") has no mirror image in " + plane + " = 0";
+      return out;
+    }
+    if (!has_id) continue;
+    const auto [at, added] = out.image.try_emplace(info.id, it->second.id);
+    if (!added && at->second != it->second.id) {
+      out.breaking_body = info.id;
+      out.reason = "the faces of body (or box) " + std::to_string(info.id) + " have images on two different bodies in " +
+                   plane + " = 0";
+      return out;
+    }
+  }
+  // nodes and elements
+  std::map<detail::LatticeKey, int> nodes;
+  for (int j = 0; j < m.n_nodes(); ++j) nodes.emplace(detail::lattice_key(m.nodes[static_cast<std::size_t>(j)], lattice), j);
+  for (int j = 0; j < m.n_nodes(); ++j)
+    if (!nodes.count(detail::lattice_key(op.apply(m.nodes[static_cast<std::size_t>(j)]), lattice))) {
+      const auto& p = m.nodes[static_cast<std::size_t>(j)];
+      out.reason = "node " + std::to_string(j) + " at (" + std::to_string(p[0]) + ", " + std::to_string(p[1]) + ", " +
+                   std::to_string(p[2]) + ") has no mirror image in " + plane + " = 0";
+      return out;
+    }
+  std::map<detail::LatticeKey, int> elements;
+  for (int e = 0; e < m.n_elements(); ++e) elements.emplace(detail::lattice_key(detail::centroid(m.element_nodes(e)), lattice), e);
+  for (int e = 0; e < m.n_elements(); ++e)
+    if (!elements.count(detail::lattice_key(op.apply(detail::centroid(m.element_nodes(e))), lattice))) {
+      out.reason = "element " + std::to_string(e) + " has no mirror image in " + plane + " = 0";
+      return out;
+    }
+  out.symmetric = true;
+  return out;
+}
+
+/// The body permutation of G on the tag ids of a whole mesh symmetric under G (find_mirror of
+/// each mirror of G); ids 0 … max id, unused ids mapped onto themselves.
+template <SymmetryGroup G, class E>
+BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
+{
+  int max_id = 0;
+  for (const auto& f : m.boundary_faces) max_id = std::max(max_id, f.tag.body);
+  std::array<std::map<int, int>, 2> mirror;
+  for (int axis = 0; axis < 2; ++axis) {
+    if (!has_mirror<G>(axis)) continue;
+    const MirrorMatch match = find_mirror(m, axis);
+    CFEBI_REQUIRE(match.symmetric, "mesh_body_permutation: the mesh is not symmetric about " << "xy"[axis] << " = 0: "
+                                                                                               << match.reason);
+    mirror[static_cast<std::size_t>(axis)] = match.image;
+  }
+  auto through = [&](int axis, int id) {
+    const auto& map = mirror[static_cast<std::size_t>(axis)];
+    const auto it = map.find(id);
+    return it == map.end() ? id : it->second;
+  };
+  BodyPermutation<G> p;
+  for (int g = 0; g < G::order; ++g) {
+    const Operation op = G::elements[static_cast<std::size_t>(g)];
+    for (int id = 0; id <= max_id; ++id) {
+      int image = id;
+      if (op.sx < 0) image = through(0, image);
+      if (op.sy < 0) image = through(1, image);
+      p.image[static_cast<std::size_t>(g)].push_back(image);
+    }
+  }
+  check(p);
+  return p;
+}
+
+/// The fundamental part of a whole mesh symmetric under G: the elements in x ≥ 0 (if x = 0 is a
+/// mirror of G) and y ≥ 0, their boundary faces, and their faces on the planes tagged symmetry_x /
+/// symmetry_y. Elements must not cross a plane (a mesh made by mirror_complete, or by the shape
+/// generators, never does).
+template <SymmetryGroup G, class E>
+mesh::Mesh<E> fundamental_part(const mesh::Mesh<E>& m)
+{
+  const double tol = 1e-9 * detail::mesh_scale(m);
+  mesh::Mesh<E> out;
+  std::vector<int> node(static_cast<std::size_t>(m.n_nodes()), -1), element(static_cast<std::size_t>(m.n_elements()), -1);
+  for (int e = 0; e < m.n_elements(); ++e) {
+    const auto x = m.element_nodes(e);
+    const Point3 c = detail::centroid(x);
+    bool inside = true;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!has_mirror<G>(axis)) continue;
+      if (c[axis] < 0) inside = false;
+      for (const auto& p : x)
+        CFEBI_REQUIRE((p[axis] >= -tol) == (c[axis] >= 0) || std::abs(p[axis]) <= tol,
+                      "fundamental_part: element " << e << " crosses the plane " << "xy"[axis] << " = 0");
+    }
+    if (!inside) continue;
+    element[static_cast<std::size_t>(e)] = out.n_elements();
+    std::array<int, E::n_nodes> conn{};
+    for (int a = 0; a < E::n_nodes; ++a) {
+      int& n = node[static_cast<std::size_t>(m.elements[static_cast<std::size_t>(e)][a])];
+      if (n < 0) {
+        n = out.n_nodes();
+        out.nodes.push_back(m.nodes[static_cast<std::size_t>(m.elements[static_cast<std::size_t>(e)][a])]);
+      }
+      conn[a] = n;
+    }
+    out.elements.push_back(conn);
+  }
+  CFEBI_REQUIRE(out.n_elements() > 0, "fundamental_part: no element lies in the fundamental domain");
+  std::map<std::pair<int, int>, bool> tagged;
+  for (const auto& f : m.boundary_faces) {
+    const int e = element[static_cast<std::size_t>(f.element)];
+    if (e < 0) continue;
+    mesh::BoundaryFace g = f;
+    g.element = e;
+    out.boundary_faces.push_back(g);
+    tagged[{e, f.local_face}] = true;
+  }
+  for (int e = 0; e < out.n_elements(); ++e)
+    for (int lf = 0; lf < E::n_faces; ++lf) {
+      if (tagged.count({e, lf})) continue;
+      for (int axis = 0; axis < 2; ++axis) {
+        if (!has_mirror<G>(axis)) continue;
+        bool on = true;
+        for (int a : E::faces[lf]) on = on && std::abs(out.nodes[static_cast<std::size_t>(out.elements[static_cast<std::size_t>(e)][a])][axis]) <= tol;
+        if (on)
+          out.boundary_faces.push_back(
+              {e, lf, {axis == 0 ? mesh::BoundaryKind::symmetry_x : mesh::BoundaryKind::symmetry_y, 0, mesh::BoxFace::none}});
+      }
+    }
   return out;
 }
 
