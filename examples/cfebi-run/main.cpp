@@ -477,6 +477,25 @@ hydro::Study<E> make_study(const Case& c, const std::vector<BodyPlan>& plans, co
 
 // ---------------------------------------------------------------------------------------------
 // 6. Output.
+
+/// The irreps of the solve's group whose reduced system an irregular frequency of a box affects
+/// (bie::affected_irreps); "all" without symmetry.
+nlohmann::json affected_irrep_names(hydro::SymmetryChoice planes, const bie::Box& box, const bie::IrregularFrequency& f)
+{
+  nlohmann::json names = nlohmann::json::array();
+  auto add = [&]<class G>(std::type_identity<G>) {
+    const auto affected = bie::affected_irreps<G>(box, f);
+    for (int chi = 0; chi < G::order; ++chi)
+      if (affected[static_cast<std::size_t>(chi)]) names.push_back(std::string(G::irrep_names[static_cast<std::size_t>(chi)]));
+  };
+  switch (planes) {
+    case hydro::SymmetryChoice::x: add(std::type_identity<symmetry::ReflectionX>{}); break;
+    case hydro::SymmetryChoice::y: add(std::type_identity<symmetry::ReflectionY>{}); break;
+    case hydro::SymmetryChoice::xy: add(std::type_identity<symmetry::TwoPlanes>{}); break;
+    default: names.push_back("all"); break;
+  }
+  return names;
+}
 std::string depth_text(double d) { return std::isfinite(d) ? num(d) : std::string("infinite"); }
 
 void write_text(const std::filesystem::path& p, const std::string& text)
@@ -676,6 +695,7 @@ int run(const Options& opt)
                     {"m", w.f.m},
                     {"n", w.f.n},
                     {"symmetry_class", bie::to_string(w.f.symmetry)},
+                    {"irreps", affected_irrep_names(result.symmetry, bx, w.f)},
                     {"box", {{"body", w.box},
                              {"center", {bx.center_x, bx.center_y}},
                              {"half_x", bx.half_x},

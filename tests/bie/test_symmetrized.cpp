@@ -14,6 +14,10 @@
 
 #include "support/tolerance.hpp"
 
+#include <Eigen/SVD>
+
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <complex>
 #include <random>
@@ -376,4 +380,54 @@ TEST_CASE("Symmetrized operators reject a surface outside the fundamental domain
   CHECK_THROWS_WITH(bie::box_surface<Quad8>(bie::Box{0.1, 0.0, 0.5, 0.5, 0.5, false}, 0.5,
                                             {.fundamental = {true, false}}),
                     Catch::Contains("centred on x = 0"));
+}
+
+TEST_CASE("Irregular frequencies per irrep: near the box's first odd-x/even-y eigenvalue only that irrep's "
+          "V_chi becomes singular",
+          "[bie][symmetry]")
+{
+  // Box 1 × 0.75 × 0.5 (half-widths 0.5, 0.375), deep water, quarter surface h = 0.125. The
+  // lowest eigenfunctions: (m, n) = (1, 1) even-x/even-y and (2, 1) odd-x/even-y.
+  const bie::Box box{0.0, 0.0, 0.5, 0.375, 0.5, false};
+  const auto s = bie::box_surface<Quad8>(box, 0.125, {.fundamental = {true, true}});
+  using G = symmetry::TwoPlanes;
+  const double nu21 = bie::irregular_nu(box, 2, 1);
+  const bie::IrregularFrequency f21{2, 1, 0, nu21, bie::symmetry_class_of(2, 1)};
+  const auto affected = bie::affected_irreps<G>(box, f21);
+  int oe = -1;
+  for (int chi = 0; chi < G::order; ++chi)
+    if (G::irrep_names[chi] == "oe") oe = chi;
+  REQUIRE(oe >= 0);
+  for (int chi = 0; chi < G::order; ++chi) CHECK(affected[chi] == (chi == oe));
+  // A twin's box (off the mirror x = 0) is affected in both x-parities.
+  const bie::Box twin{2.0, 0.0, 0.5, 0.375, 0.5, false};
+  const auto affected_twin = bie::affected_irreps<G>(twin, f21);
+  CHECK(std::count(affected_twin.begin(), affected_twin.end(), true) == 2);
+
+  // σ_min / σ_max of V_χ across ±3 % of ν21: the discrete eigenvalue lies close to ν21; the
+  // affected irrep's ratio dips by orders of magnitude there, the others stay flat (measured:
+  // oe from 5.5e-3 down to 5.1e-6, a factor 9.2e-4; ee, eo, oo vary by at most 17 %).
+  const auto op = bie::symmetrized_static_operators<G>(s, bie::singular_model(green::InfiniteDepthGreen(1.0)));
+  std::array<double, 4> lowest{1, 1, 1, 1}, highest{0, 0, 0, 0};
+  for (int k = -6; k <= 6; ++k) {
+    const double nu = nu21 * (1 + 0.005 * k);
+    const auto fo = bie::symmetrized_frequency_operators(s, op, green::InfiniteDepthGreen(nu), nu);
+    for (int chi = 0; chi < G::order; ++chi) {
+      const auto a = bie::active_unknowns<G>(s, chi);
+      Eigen::MatrixXcd V(a.flux.size(), a.flux.size());
+      for (std::size_t r = 0; r < a.flux.size(); ++r)
+        for (std::size_t c = 0; c < a.flux.size(); ++c) V(r, c) = fo[chi].V(a.flux[r], a.flux[c]);
+      const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(V);
+      const double ratio = svd.singularValues().minCoeff() / svd.singularValues().maxCoeff();
+      lowest[chi] = std::min(lowest[chi], ratio);
+      highest[chi] = std::max(highest[chi], ratio);
+    }
+  }
+  for (int chi = 0; chi < G::order; ++chi) {
+    INFO("irrep " << G::irrep_names[chi] << ": sigma_min/sigma_max of V from " << lowest[chi] << " to " << highest[chi]);
+    if (chi == oe)
+      CHECK(lowest[chi] < 0.01 * highest[chi]);
+    else
+      CHECK(lowest[chi] > 0.5 * highest[chi]);
+  }
 }

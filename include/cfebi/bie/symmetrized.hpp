@@ -32,6 +32,7 @@
 /// |G| n_flux × n_gauss pairs of the fundamental surface (≈ 1/|G| of the full surface's), and each
 /// irrep factorises a V_χ of the fundamental size (docs/theory.md, "Symmetry").
 
+#include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/bie/operators.hpp>
 #include <cfebi/bie/surface.hpp>
 #include <cfebi/core/constants.hpp>
@@ -40,6 +41,7 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -438,6 +440,32 @@ Eigen::VectorXcd recombine(
   for (int chi = 0; chi < G::order; ++chi)
     full += extend<G>(map, n_full, chi, parts[static_cast<std::size_t>(chi)]);
   return full;
+}
+
+/// Which irreps of G an irregular frequency of a box affects (docs/theory.md, "Irregular
+/// frequencies per irrep"). The irrep χ's integral equation is singular only for box
+/// eigenfunctions of its own type: for a box centred on the mirror of g (a reflection of G in
+/// x = 0 or y = 0) the eigenfunction's parity in that coordinate must be χ(g) (even: +1, odd: −1).
+/// A box off a mirror (a mirror twin's box) puts no condition on that plane: the eigenfunction
+/// u of one box and its image make both combinations u ± g u, one of each parity.
+template <symmetry::SymmetryGroup G>
+std::array<bool, static_cast<std::size_t>(G::order)> affected_irreps(const Box& box, const IrregularFrequency& f)
+{
+  const double scale = std::max({box.half_x, box.half_y, std::abs(box.center_x), std::abs(box.center_y)});
+  std::array<bool, static_cast<std::size_t>(G::order)> out{};
+  for (int chi = 0; chi < G::order; ++chi) {
+    bool affected = true;
+    for (int axis = 0; axis < 2; ++axis) {
+      if (!symmetry::has_mirror<G>(axis)) continue;
+      const double centre = axis == 0 ? box.center_x : box.center_y;
+      if (std::abs(centre) > 1e-12 * scale) continue;  // a twin's box: both parities
+      const int g = symmetry::element_index<G>(axis == 0 ? symmetry::Operation{-1, 1} : symmetry::Operation{1, -1});
+      const Parity parity = axis == 0 ? f.symmetry.x : f.symmetry.y;
+      affected = affected && (symmetry::character<G>(chi, g) > 0) == (parity == Parity::even);
+    }
+    out[static_cast<std::size_t>(chi)] = affected;
+  }
+  return out;
 }
 
 }  // namespace cfebi::bie
