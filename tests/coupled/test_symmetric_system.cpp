@@ -2,7 +2,7 @@
 // same problem: the mirror-completed fundamental mesh and S_J surface (the same nodes, boxes and
 // quadrature choices), so that the two agree to round-off. A, B, X (direct and Haskind) at two
 // frequencies and headings 0°, 30°, 90° must agree to 1e-9 of the largest entry of each matrix;
-// the potentials too. Cases: the hemisphere and the barge with two planes, the truncated cylinder
+// the potentials, S_J fluxes, the field outside the boxes and the body pressures too. Cases: the hemisphere and the barge with two planes, the truncated cylinder
 // in finite depth with one plane, a barge and a cylinder on the x axis (one plane only, y = 0),
 // and two mirror-twin cylinders (one plane mapping one body onto the other), plus the sparse-LU
 // strategy, the full-mesh guard against tagged meshes and the group check.
@@ -10,6 +10,7 @@
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/mesh/shapes.hpp>
 #include <cfebi/symmetry.hpp>
@@ -69,6 +70,19 @@ void check_against_full(const mesh::Mesh<Hex20>& fundamental, const hydro::WaveC
     CHECK(dp <= 1e-9);
     CHECK(dd <= 1e-9);
     CHECK(dq <= 1e-9);
+    // The field outside the boxes (representation formula over S_J: the recovered potentials
+    // and fluxes on the mirror-completed surface) and the body pressures.
+    const std::vector<mesh::Point3> far{{5.0, 4.0, -0.5}, {-4.5, 0.5, 0.0}};
+    const auto fr = hydro::FluidField<Hex20>(reduced.mesh(), reduced.surface()).evaluate(r, g, far);
+    const auto fu = hydro::FluidField<Hex20>(full.mesh(), full.surface()).evaluate(u, g, far);
+    const double df = relative_difference(fr.potential, fu.potential);
+    const double dv = relative_difference(fr.velocity[0], fu.velocity[0]);
+    const double dpr = relative_difference(hydro::body_pressures(reduced.mesh(), r).diffraction,
+                                           hydro::body_pressures(full.mesh(), u).diffraction);
+    INFO("field potential " << df << ", velocity_x " << dv << ", pressures " << dpr);
+    CHECK(df <= 1e-9);
+    CHECK(dv <= 1e-9);
+    CHECK(dpr <= 1e-9);
     // Not a vacuous comparison: the problem has real loads and interaction.
     CHECK(u.damping.cwiseAbs().maxCoeff() > 1e-3 * u.added_mass.cwiseAbs().maxCoeff());
     CHECK(u.excitation.cwiseAbs().maxCoeff() > 0.1);
