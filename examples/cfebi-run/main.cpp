@@ -27,6 +27,7 @@
 
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
+#include <cfebi/hydro/automatic_mesh.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
@@ -166,27 +167,17 @@ BodyBox choose_box(const BodySpec& b, const Case& c, const std::vector<double>& 
     return {{b.x, b.y, s.half_x, s.half_y, s.seabed ? c.depth : s.depth, s.seabed}, false, true};
   }
   // a bottom_cylinder's box reaches the seabed whatever its "draft"; its size is its radius
-  const double draft = b.shape == "bottom_cylinder" ? std::min(e.half_x, 0.5 * c.depth) : e.draft;
-  const bie::BodyExtent extent{b.x, b.y, e.half_x, e.half_y, draft};
-  bie::BoxProposalOptions o;
-  o.min_gap = 0.5;  // docs/validation.md §6: from 0.5 body sizes the mesh refines everywhere with the level
-  o.max_gap = 1.5;
+  const bool on_seabed = b.shape == "bottom_cylinder";
+  const double draft = on_seabed ? std::min(e.half_x, 0.5 * c.depth) : e.draft;
+  hydro::AutomaticBoxOptions o;
   o.tolerance = irregular_tolerance;
-  o.water_depth = c.depth;
-  const double size = std::max({e.half_x, e.half_y, draft});
-  std::optional<bie::BoxProposal> lifted, seabed;
-  if (b.shape != "bottom_cylinder" && draft + o.min_gap * size < c.depth) lifted = bie::propose_box(extent, nus, o);
-  if (std::isfinite(c.depth) && (b.shape == "bottom_cylinder" || !lifted || !lifted->clear)) {
-    o.to_seabed = true;
-    seabed = bie::propose_box(extent, nus, o);
-  }
-  const bie::BoxProposal* pick = nullptr;
-  if (lifted && (lifted->clear || !seabed || lifted->conflicts.size() <= seabed->conflicts.size())) pick = &*lifted;
-  else if (seabed) pick = &*seabed;
-  if (!pick)
+  try {
+    const hydro::AutomaticBox box = hydro::automatic_box({b.x, b.y, e.half_x, e.half_y, draft}, c.depth, nus, on_seabed, o);
+    return {box.box, true, box.clear};
+  } catch (const cfebi::invalid_argument&) {
     throw CaseError(b.where + ": no box fits between the body (draft " + num(e.draft) + ") and the seabed at " +
                     num(c.depth) + "; give \"box\" with \"depth\": \"seabed\"");
-  return {pick->box, true, pick->clear};
+  }
 }
 
 /// Boxes of different bodies must be apart (a gap between their plan rectangles).
@@ -217,27 +208,8 @@ struct IrregularWarning {
 
 // ---------------------------------------------------------------------------------------------
 // 4. Meshes. mesh_level sets the largest element edge relative to λ_min = 2π/k_max and the
-//    least number of elements per quarter circumference (docs/case-file.md, "Mesh levels"):
-struct LevelRule {
-  int per_wavelength, per_quarter_circumference;
-};
-constexpr LevelRule level_rules[6] = {{0, 0}, {4, 6}, {6, 6}, {8, 10}, {12, 14}, {16, 18}};
-constexpr int max_generator_level = 24;
-
-/// Longest straight edge (vertex to vertex) of any element.
-double max_edge(const mesh::Mesh<E>& m)
-{
-  constexpr int edges[12][2] = {{0, 1}, {1, 2}, {2, 3}, {3, 0}, {4, 5}, {5, 6}, {6, 7}, {7, 4}, {0, 4}, {1, 5}, {2, 6}, {3, 7}};
-  double h = 0;
-  for (const auto& el : m.elements)
-    for (const auto& e : edges) {
-      const auto& p = m.nodes[static_cast<std::size_t>(el[static_cast<std::size_t>(e[0])])];
-      const auto& q = m.nodes[static_cast<std::size_t>(el[static_cast<std::size_t>(e[1])])];
-      h = std::max(h, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
-    }
-  return h;
-}
-
+//    least number of elements per quarter circumference (docs/case-file.md, "Mesh levels";
+//    hydro::mesh_level_rule, hydro::mesh_for_wavelength).
 mesh::BodyMesh<E> generate(const BodySpec& b, const BodyBox& box, const Case& c, int level, int id)
 {
   mesh::ShapeOptions o;
@@ -329,7 +301,7 @@ BodyPlan read_mesh_body(const BodySpec& b, const Case& c, const std::filesystem:
           hi[k] = std::max(hi[k], m.nodes[static_cast<std::size_t>(n)][static_cast<std::size_t>(k)]);
         }
   p.reference_point = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1]), 0.0};
-  p.max_edge = max_edge(m);
+  p.max_edge = mesh::max_edge(m);
   p.mesh.mesh = std::move(m);
   p.mesh.box = x;
   p.mesh.body = id;
@@ -340,40 +312,39 @@ BodyPlan read_mesh_body(const BodySpec& b, const Case& c, const std::filesystem:
 /// A generated body at the coarsest generator level that meets the mesh level's rule.
 BodyPlan mesh_body(const BodySpec& b, const BodyBox& box, const Case& c, double lambda_min, int id)
 {
-  const LevelRule rule = level_rules[c.mesh_level];
-  const double h_target = lambda_min / rule.per_wavelength;
-  const bool has_arc = b.shape != "barge";
-  int level = has_arc ? std::max(1, (rule.per_quarter_circumference / 2) / 2) : 1;
-  while (has_arc && 2 * (2 * level + 1) < rule.per_quarter_circumference) ++level;
-  for (;;) {
-    BodyPlan p;
-    try {
-      p.mesh = generate(b, box, c, level, id);
-    } catch (const std::exception& e) {
-      throw CaseError(b.where + ": cannot mesh the body in its box: " + std::string(e.what()));
-    }
-    try {
-      mesh::check_jacobians(p.mesh.mesh);
-    } catch (const std::exception& e) {
-      throw CaseError(b.where + (b.yaw_deg != 0 ? ".yaw_deg: at this yaw" : ":") + " the mesh of the body in its box has inverted elements (" +
-                      e.what() + "); give a larger box or a yaw nearer a multiple of 90");
-    }
-    p.box = box;
-    p.generator_level = level;
-    p.max_edge = max_edge(p.mesh.mesh);
-    p.reference_point = p.mesh.reference_point;
-    if (p.max_edge <= h_target * (1 + 1e-9)) return p;
-    // cells per length grow like 2·level + 1
-    const int next = static_cast<int>(std::ceil(((2 * level + 1) * p.max_edge / h_target - 1) / 2));
-    level = std::max(level + 1, next);
-    if (level > max_generator_level) {
-      std::ostringstream m;
-      m << b.where << ": mesh_level " << c.mesh_level << " needs elements of at most " << h_target << " m (λ_min = " << lambda_min
-        << " m / " << rule.per_wavelength << "), beyond the generator's level " << max_generator_level
-        << ": lower the highest frequency or the mesh_level";
-      throw CaseError(m.str());
-    }
+  BodyPlan p;
+  hydro::WavelengthMesh<E> m;
+  try {
+    m = hydro::mesh_for_wavelength<E>(
+        [&](int level) {
+          mesh::BodyMesh<E> body;
+          try {
+            body = generate(b, box, c, level, id);
+          } catch (const std::exception& e) {
+            throw CaseError(b.where + ": cannot mesh the body in its box: " + std::string(e.what()));
+          }
+          try {
+            mesh::check_jacobians(body.mesh);
+          } catch (const std::exception& e) {
+            throw CaseError(b.where + (b.yaw_deg != 0 ? ".yaw_deg: at this yaw" : ":") +
+                            " the mesh of the body in its box has inverted elements (" + e.what() +
+                            "); give a larger box or a yaw nearer a multiple of 90");
+          }
+          return body;
+        },
+        b.shape != "barge", hydro::mesh_level_rule(c.mesh_level), lambda_min);
+  } catch (const cfebi::invalid_argument& e) {
+    const std::string what = e.what();
+    const auto at = what.find("elements of at most");
+    throw CaseError(b.where + ": mesh_level " + std::to_string(c.mesh_level) + " needs " +
+                    (at == std::string::npos ? what : what.substr(at)));
   }
+  p.mesh = std::move(m.mesh);
+  p.box = box;
+  p.generator_level = m.generator_level;
+  p.max_edge = m.max_edge;
+  p.reference_point = p.mesh.reference_point;
+  return p;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -545,10 +516,10 @@ int run(const Options& opt)
     const BodySpec& b = c.bodies[static_cast<std::size_t>(i)];
     if (b.shape == "mesh") {
       plans.push_back(read_mesh_body(b, c, case_dir, i));
-      if (plans.back().max_edge > lambda_min / level_rules[c.mesh_level].per_wavelength)
+      if (plans.back().max_edge > lambda_min / hydro::mesh_level_rule(c.mesh_level).per_wavelength)
         std::fprintf(stderr, "cfebi-run: warning: %s.mesh: its longest element edge %.4g m exceeds lambda_min/%d = %.4g m (mesh_level %d)\n",
-                     b.where.c_str(), plans.back().max_edge, level_rules[c.mesh_level].per_wavelength,
-                     lambda_min / level_rules[c.mesh_level].per_wavelength, c.mesh_level);
+                     b.where.c_str(), plans.back().max_edge, hydro::mesh_level_rule(c.mesh_level).per_wavelength,
+                     lambda_min / hydro::mesh_level_rule(c.mesh_level).per_wavelength, c.mesh_level);
       boxes.push_back(plans.back().box);
     } else {
       try {

@@ -4,6 +4,7 @@
 /// system, radiation (added mass and damping) and diffraction (exciting forces), the equations
 /// of motion, the wave field (potential, velocity, elevation) anywhere in the fluid, and the
 /// study of several bodies over a frequency sweep.
+#include <cfebi/hydro/automatic_mesh.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/field.hpp>
@@ -12,4 +13,5 @@
 #include <cfebi/hydro/motions.hpp>
 #include <cfebi/hydro/radiation.hpp>
 #include <cfebi/hydro/study.hpp>
+#include <cfebi/hydro/symmetric_system.hpp>
 #include <cfebi/hydro/waves.hpp>

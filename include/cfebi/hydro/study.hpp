@@ -42,7 +42,6 @@
 #include <cfebi/mesh/quality.hpp>
 #include <cfebi/mesh/shapes.hpp>
 #include <cfebi/symmetry.hpp>
-#include <cfebi/symmetry/mirror_mesh.hpp>
 
 #include <Eigen/Dense>
 

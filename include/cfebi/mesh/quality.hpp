@@ -289,4 +289,18 @@ void check_mesh(const Mesh<E>& mesh)
   check_boxes_disjoint(mesh);
 }
 
+/// The longest straight element edge (vertex to vertex, E::edges' first two nodes) of the mesh.
+template <class E>
+double max_edge(const Mesh<E>& mesh)
+{
+  double h = 0;
+  for (const auto& el : mesh.elements)
+    for (const auto& e : E::edges) {
+      const auto& p = mesh.nodes[static_cast<std::size_t>(el[static_cast<std::size_t>(e[0])])];
+      const auto& q = mesh.nodes[static_cast<std::size_t>(el[static_cast<std::size_t>(e[1])])];
+      h = std::max(h, std::hypot(p[0] - q[0], p[1] - q[1], p[2] - q[2]));
+    }
+  return h;
+}
+
 }  // namespace cfebi::mesh
