@@ -537,19 +537,28 @@ int run(const Options& opt)
     if (b.shape != "mesh") plans.insert(plans.begin() + i, mesh_body(b, boxes[static_cast<std::size_t>(i)], c, lambda_min, i));
     if (b.ref_point) plans[static_cast<std::size_t>(i)].reference_point = *b.ref_point;
   }
-  std::vector<mesh::BodyMesh<E>> parts;
-  for (const auto& p : plans) parts.push_back(p.mesh);
-  const mesh::Mesh<E> combined = mesh::combine(parts);
+  // -- the study: bodies, modes, mass properties, couplings, symmetry, the combined mesh and the
+  //    field points (every check before any solve; hydro::prepare_study)
+  const bool write_pressures = opt.pressures || c.write_pressures;
+  const hydro::Study<E> study = make_study(c, plans, freq, write_pressures);
+  hydro::StudyModel<E> model;
   try {
-    mesh::check_mesh(combined);
-  } catch (const std::exception& e) {
-    throw CaseError(std::string("the combined mesh fails its checks: ") + e.what());
+    model = hydro::prepare_study(study);
+  } catch (const cfebi::invalid_argument& e) {
+    const std::string what = e.what();
+    if (const auto at = what.find("symmetry \""); at != std::string::npos) throw CaseError("symmetry: " + what.substr(at + 9));
+    if (const auto at = what.find("field_points: "); at != std::string::npos) {
+      const auto point = what.find("point ", at);
+      throw CaseError("output.field_points: " + what.substr(point == std::string::npos ? at + 14 : point));
+    }
+    if (const auto at = what.find("the combined mesh fails its checks: "); at != std::string::npos) throw CaseError(what.substr(at));
+    throw CaseError(what);
   }
+  const mesh::Mesh<E>& combined = model.mesh;
   if (!opt.write_mesh.empty()) {
     cfebi_run::write_msh(combined, opt.write_mesh);
     std::fprintf(stderr, "cfebi-run: wrote the mesh to %s (gmsh MSH 4.1)\n", opt.write_mesh.c_str());
   }
-
 
   // -- irregular-frequency warnings -----------------------------------------------------------
   std::vector<IrregularWarning> warnings;
@@ -578,29 +587,6 @@ int run(const Options& opt)
                  "(m = %d, n = %d, %s) of body %d's box: its results may be wrong\n",
                  w.omega, w.frequency_index, 100 * irregular_tolerance, w.irregular_omega, w.f.m, w.f.n,
                  bie::to_string(w.f.symmetry).c_str(), w.box);
-  // -- field points: each must lie in the fluid (checked before any solve)
-  if (!c.field_points.empty()) {
-    const auto surface = bie::extract_surface(combined);
-    const std::vector<mesh::Point3> points(c.field_points.begin(), c.field_points.end());
-    try {
-      hydro::FluidField<E>(combined, surface).classify(points, c.depth);
-    } catch (const cfebi::invalid_argument& e) {
-      const std::string what = e.what();
-      const auto at = what.find("point ");
-      throw CaseError("output.field_points: " + (at == std::string::npos ? what : what.substr(at)));
-    }
-  }
-  // -- the study: bodies, modes, mass properties, couplings (every check before any solve)
-  const bool write_pressures = opt.pressures || c.write_pressures;
-  const hydro::Study<E> study = make_study(c, plans, freq, write_pressures);
-  hydro::StudyModel<E> model;
-  try {
-    model = hydro::prepare_study(study);
-  } catch (const cfebi::invalid_argument& e) {
-    const std::string what = e.what();
-    const auto at = what.find("symmetry \"");
-    throw CaseError(at == std::string::npos ? what : "symmetry: " + what.substr(at + 9));
-  }
   const std::vector<std::string>& modes = model.labels;
   const int n_modes = static_cast<int>(modes.size());
   if (opt.check_only) {

@@ -237,7 +237,11 @@ StudyModel<E> prepare_study(const Study<E>& s)
   for (const auto& b : s.bodies) parts.push_back(detail::whole(b.mesh));
   out.mesh = mesh::combine(parts);
   const mesh::Mesh<E>& combined = out.mesh;
-  mesh::check_mesh(combined);
+  try {
+    mesh::check_mesh(combined);
+  } catch (const cfebi::invalid_argument& e) {
+    CFEBI_REQUIRE(false, "the combined mesh fails its checks: " << e.what());
+  }
   const std::vector<int> ids = body_ids(combined);
   CFEBI_REQUIRE(static_cast<int>(ids.size()) == nb, "the bodies' meshes hold " << ids.size() << " distinct body ids for "
                                                                                << nb << " bodies (give each its own id)");
@@ -315,7 +319,13 @@ StudyModel<E> prepare_study(const Study<E>& s)
                     "combined mode \"" << modes.mode(m).label << "\" moves "
                                        << detail::body_name(s.bodies[static_cast<std::size_t>(t.body)].name, t.body)
                                        << ", which is fixed");
-  if (!s.field_points.empty()) FluidField<E>(combined, bie::extract_surface(combined)).classify(s.field_points, s.water.depth);
+  if (!s.field_points.empty()) {
+    try {
+      FluidField<E>(combined, bie::extract_surface(combined)).classify(s.field_points, s.water.depth);
+    } catch (const cfebi::invalid_argument& e) {
+      CFEBI_REQUIRE(false, "field_points: " << e.what());
+    }
+  }
 
   // -- symmetry: the planes of the arrangement, and those asked for
   std::array<symmetry::MirrorMatch, 2> match{symmetry::find_mirror(combined, 0), symmetry::find_mirror(combined, 1)};
