@@ -8,6 +8,7 @@
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/mesh/shapes.hpp>
+#include <cfebi/special/bessel.hpp>
 
 #include "support/read_table.hpp"
 #include "support/tolerance.hpp"
@@ -191,4 +192,50 @@ TEST_CASE("A freely floating truncated cylinder: heave and pitch RAOs through re
   CHECK(worst[2] < 0.01);
   CHECK(worst[0] < 0.01);
   WARN(report.str());
+}
+
+TEST_CASE("Two hemispheres far apart: a body's own added mass and damping approach the lone body's like "
+          "(ks)^(-1), the wave that goes to the other body and back",
+          "[coupled][hydro][property]")
+{
+  // Unit hemispheres at (0, ±s/2), deep water, ν = ω = k = 1 (ka = 1), each in its box of
+  // half-size 1.25 (the pair solved on its quarter: two planes, the hemispheres mirror twins).
+  // Body 0's radiated wave reaches body 1 with amplitude ∝ (ks)^(-1/2), is scattered, and comes
+  // back with another (ks)^(-1/2): its own radiation impedance Z00 = ω²A00 + iωB00 differs from
+  // the lone body's by C e^{2iks} / (ks) + O((ks)^(-3/2)), so (ks)·|Z00 − Z| tends to the constant |C|.
+  const hydro::WaveConditions water{1.0, 1.0, inf};
+  mesh::ShapeOptions o;
+  o.level = 1;
+  o.box = {1.25, 1.25, 1.25};
+  auto study = [&](const std::vector<double>& ys) {
+    hydro::Study<Hex20> s;
+    s.water = water;
+    s.frequencies = {hydro::Frequency::from_nu(1.0, water)};
+    int id = 0;
+    for (double y : ys) {
+      o.placement = {0.0, y, 0.0, id++};
+      s.bodies.emplace_back();
+      s.bodies.back().mesh = mesh::hemisphere<Hex20>(1.0, o);
+    }
+    return hydro::solve_study(s);
+  };
+  const auto alone = study({0.0}).results[0];
+  const double omega = alone.omega();
+  auto impedance = [&](const hydro::FrequencyResult& r, int i) {
+    return std::complex<double>(omega * omega * r.added_mass(i, i), omega * r.damping(i, i));
+  };
+  std::vector<double> scaled, plain;
+  for (double sp : {4.0, 8.0, 16.0}) {
+    const auto r = study({-sp / 2, sp / 2});
+    CHECK(r.symmetry == hydro::SymmetryChoice::xy);
+    const auto& p = r.results[0];
+    const double ks = p.wavenumber() * sp;
+    const double d = std::abs(impedance(p, 2) - impedance(alone, 2)) / std::abs(impedance(alone, 2));
+    plain.push_back(d);
+    scaled.push_back(d * ks);
+    WARN("s = " << sp << ": |Z33 - Z33 alone| / |Z33 alone| = " << d << ", times ks: " << scaled.back());
+  }
+  // Measured 0.0554, 0.0286, 0.0147 (times ks: 0.222, 0.229, 0.235): halving with each doubling.
+  CHECK(plain[2] < 0.3 * plain[0]);
+  for (double v : scaled) CHECK(std::abs(v - scaled[0]) < 0.15 * scaled[0]);
 }

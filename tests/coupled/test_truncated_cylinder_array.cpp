@@ -8,16 +8,19 @@
 // and moments on every cylinder for headings 0°, 30° and 90°.
 //
 // Error of an entry: |value − ref| / max(|ref|, 1 % of the largest |ref| of that matrix (A or B
-// at that frequency) or of that problem (X at that heading, all cylinders and modes)). The array
-// has no symmetry about any box's planes, so frequencies within ±5 % of an irregular frequency of
-// any class of the boxes are skipped (bie::near_irregular_frequencies).
+// at that frequency) or of that problem (X at that heading, all cylinders and modes)). Frequencies
+// within ±5 % of an irregular frequency of any class of the boxes are skipped
+// (bie::near_irregular_frequencies). The arrays are solved on their fundamental parts (two planes
+// for the pair, one for the triangle; make_solver).
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/symmetric_system.hpp>
 #include <cfebi/mesh/shapes.hpp>
+#include <cfebi/symmetry.hpp>
 
 #include "support/read_table.hpp"
 
@@ -29,6 +32,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdlib>
+#include <functional>
 #include <map>
 #include <memory>
 #include <sstream>
@@ -126,13 +130,30 @@ Model make_model(int config, int level, double edge_grading)
   return m;
 }
 
-// The one call of the solver: the frequency made once, g from it, the rigid modes of every body.
-hydro::FrequencyResult solve(const hydro::CoupledSystem<element::Hex20>& system, double nu,
-                             const std::vector<double>& headings, const std::vector<mesh::Point3>& refs,
-                             const hydro::WaveConditions& water)
+// The solver of a configuration: the pair has both planes (each cylinder on y = 0, the two mirror
+// twins in x = 0), the triangle x = 0 (its apex on the plane, the base cylinders twins); each is
+// solved on its fundamental part (hydro::SymmetricCoupledSystem), which equals the unreduced
+// solve of the same mesh to round-off (tests/coupled/test_symmetric_system.cpp).
+using Solver = std::function<hydro::FrequencyResult(double nu, const std::vector<double>& headings)>;
+
+template <class G>
+Solver symmetric_solver(const Model& m)
 {
-  const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
-  return hydro::solve_frequency(system, hydro::make_green<green::FiniteDepthGreen>(f), f, headings, hydro::ModeSet(refs));
+  const hydro::WaveConditions water{1.0, 1.0, depth};
+  const auto model = bie::singular_model(green::FiniteDepthGreen(0.5, depth));
+  const auto fundamental = std::make_shared<mesh::Mesh<element::Hex20>>(symmetry::fundamental_part<G>(m.mesh));
+  const auto system = std::make_shared<hydro::SymmetricCoupledSystem<element::Hex20, G>>(
+      *fundamental, model, symmetry::mesh_body_permutation<G>(m.mesh));
+  const hydro::ModeSet modes(m.reference_points);
+  return [fundamental, system, modes, water](double nu, const std::vector<double>& headings) {
+    const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
+    return hydro::solve_frequency(*system, hydro::make_green<green::FiniteDepthGreen>(f), f, headings, modes);
+  };
+}
+
+Solver make_solver(int config, const Model& m)
+{
+  return config == 1 ? symmetric_solver<symmetry::TwoPlanes>(m) : symmetric_solver<symmetry::ReflectionX>(m);
 }
 
 struct Computed {
@@ -144,17 +165,13 @@ struct Computed {
 
 const std::vector<double> headings_deg{0.0, 30.0, 90.0};
 
-// One frequency; the system (frequency-independent matrices) is built at the first call.
-Computed compute(const Model& m, std::unique_ptr<hydro::CoupledSystem<element::Hex20>>& system, double nua)
+// One frequency.
+Computed compute(const Model& m, const Solver& solver, double nua)
 {
   const auto t0 = std::chrono::steady_clock::now();
-  const double nu = nua / radius;
-  const green::FiniteDepthGreen g(nu, depth);
-  if (!system) system = std::make_unique<hydro::CoupledSystem<element::Hex20>>(m.mesh, bie::singular_model(g));
   std::vector<double> headings;
   for (double h : headings_deg) headings.push_back(h * pi / 180);
-  const hydro::WaveConditions water{1.0, 1.0, depth};
-  const auto r = solve(*system, nu, headings, m.reference_points, water);
+  const auto r = solver(nua / radius, headings);
   REQUIRE(r.n_bodies() == m.n_bodies);
   const int n = n_modes * m.n_bodies;
   Computed c;
@@ -242,7 +259,7 @@ Sweep sweep(int config, const std::vector<double>& kas, int level, double edge_g
 {
   const auto table = reference_table(config);
   const Model m = make_model(config, level, edge_grading);
-  std::unique_ptr<hydro::CoupledSystem<element::Hex20>> system;
+  const Solver solver = make_solver(config, m);
   Sweep s;
   for (const double ka : kas) {
     const auto it = std::find_if(table.begin(), table.end(), [&](const auto& r) { return std::abs(r.ka - ka) < 1e-9; });
@@ -253,7 +270,7 @@ Sweep sweep(int config, const std::vector<double>& kas, int level, double edge_g
       s.skipped.push_back(ka);
       continue;
     }
-    const Computed c = compute(m, system, ref.nua);
+    const Computed c = compute(m, solver, ref.nua);
     const Errors e = compare(ref, c);
     ++s.n_solved;
     s.worst.added_mass = std::max(s.worst.added_mass, e.added_mass);
@@ -281,9 +298,11 @@ Sweep sweep(int config, const std::vector<double>& kas, int level, double edge_g
 constexpr int default_level = 1;
 constexpr double edge_grading = 8.0;
 
-TEST_CASE("Two floating truncated cylinders, d/a = 3, spacing 4a, ka = 0.5: A, B, X against Kagemoto & Yue (slow)",
-          "[coupled][hydro][reference][slow]")
+TEST_CASE("Two floating truncated cylinders, d/a = 3, spacing 4a, ka = 0.5: A, B, X against Kagemoto & Yue",
+          "[coupled][hydro][reference]")
 {
+  // In the default run since the pair is solved on its quarter (two planes): 8.4 s CPU for the
+  // setup and the frequency, against 116 s CPU per frequency for the whole mesh.
   // ka = 0.5 (ν a = 0.453) is 70 % below the boxes' first irregular frequency (ν a = 1.516, the
   // (1, 1) mode of a box 3a × 3a × 1.5a).
   const auto s = sweep(1, {0.5}, default_level, edge_grading, 0.01);
