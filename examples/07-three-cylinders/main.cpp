@@ -1,11 +1,15 @@
-// Run:   ./07-three-cylinders                  three floating cylinders, each in its own box, level 1,
+// Run:   ./07-three-cylinders                  three floating cylinders, each in its own box, level
+// 1,
 //                                              ka = 0.5, 1, 2 (against Kagemoto & Yue)
 //        ./07-three-cylinders --enclosing      one box around all three instead
 //        ./07-three-cylinders --level 2        finer mesh (elements per 45° of arc = 2·level + 1)
 //        ./07-three-cylinders --grading 8      bottom-edge cell h/8 (default 1: uniform cells)
-//        ./07-three-cylinders --ka 0.5,1.3     other frequencies (k the wavenumber, k tanh kd = ω²/g)
-//        ./07-three-cylinders --mesh-only      the meshes and the boxes' irregular frequencies, no solve
-//        ./07-three-cylinders --csv            CSV: ka,layout,level,grading,quantity,body,mode,body2,mode2,
+//        ./07-three-cylinders --ka 0.5,1.3     other frequencies (k the wavenumber, k tanh kd =
+//        ω²/g)
+//        ./07-three-cylinders --mesh-only      the meshes and the boxes' irregular frequencies, no
+//        solve
+//        ./07-three-cylinders --csv            CSV:
+//        ka,layout,level,grading,quantity,body,mode,body2,mode2,
 //                                              heading_deg,cfebi_re,cfebi_im,ky_re,ky_im,relative_error,near_irregular
 //        ./07-three-cylinders --check 1e-2     exit code 1 if any relative error exceeds 1e-2
 //        ./07-three-cylinders --reference FILE the Kagemoto & Yue table (default: the source tree's
@@ -18,7 +22,9 @@
 //        beside the exact interaction theory of Kagemoto & Yue (1986). Solved twice: (a) each
 //        cylinder in its own box ("separate boundaries"), (b) one box around all three. The one
 //        big box has many irregular frequencies in the range (the paper: its first twelve between
-//        ka = 0.518 and 1.584); the three small boxes have none below ka = 1.5, and cost less.
+//        ka = 0.518 and 1.584; here fifteen below ka = 2.1); the three small boxes have one, at
+//        ka = 1.517. (The paper found the small boxes much cheaper too; here they are not: the
+//        FE region is condensed once, and the big box has no more nodes on S_J. README.md.)
 //
 // New idea: a box around several bodies, built with the block mesher (no shape generator makes
 //        one): the cylinders' own cells joined with filler blocks into one box, then tagged.
@@ -28,9 +34,10 @@
 //        README.md beside this file has the output and the measured errors and times.
 //
 // Reference: R. Eatock Taylor & J. Zietsman, "Hydrodynamic loading on multi-component bodies",
-//        BOSS '82, section "Three vertical cylinders" and its Table 1; H. Kagemoto & D. K. P. Yue,
+//        (c. 1982), section "Three vertical cylinders" and its Table 1; H. Kagemoto & D. K. P. Yue,
 //        "Interactions among multiple three-dimensional bodies in water waves: an exact algebraic
-//        method", J. Fluid Mech. 166 (1986) 189–209; tests/reference/truncated_cylinder_array_ky.py.
+//        method", J. Fluid Mech. 166 (1986) 189–209;
+//        tests/reference/truncated_cylinder_array_ky.py.
 
 #include <cfebi/bie/green_models.hpp>
 #include <cfebi/bie/irregular_frequencies.hpp>
@@ -141,9 +148,9 @@ std::map<double, Reference> read_reference(const std::string& path)
 // ---------------------------------------------------------------------------------------------
 // 2. The two meshes.
 struct Layout {
-  std::string name;                    // "separate" or "enclosing"
+  std::string name;  // "separate" or "enclosing"
   mesh::Mesh<Hex> mesh;
-  std::vector<bie::Box> boxes;         // the boxes of S_J
+  std::vector<bie::Box> boxes;                 // the boxes of S_J
   std::vector<mesh::Point3> reference_points;  // (x_b, y_b, 0): the table's centres of rotation
 };
 
@@ -158,8 +165,12 @@ mesh::ShapeOptions cylinder_options(int level, double grading)
 
 bie::Box box_of(const mesh::BoxExtents& b)
 {
-  return {0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max), 0.5 * (b.x_max - b.x_min),
-          0.5 * (b.y_max - b.y_min), -b.bottom, b.on_seabed};
+  return {0.5 * (b.x_min + b.x_max),
+          0.5 * (b.y_min + b.y_max),
+          0.5 * (b.x_max - b.x_min),
+          0.5 * (b.y_max - b.y_min),
+          -b.bottom,
+          b.on_seabed};
 }
 
 // (a) Each cylinder in its automatic box (3a × 3a, depth T + a/2 = 1.5a; boxes 1a apart), as
@@ -188,9 +199,9 @@ Layout separate_boxes(int level, double grading)
 //     y = 2.31  +--------+       (0, 2.31) +--------+      truncated_cylinder with box half-lengths
 //               | filler |                 | filler |      (2a, √3 a): the cells of the lower two
 //     y = 0.58  +--------+--------+--------+--------+      meet at x = 0, the upper one sits on
-//               |    cylinder 0   |    cylinder 1   |      them, and every cell side is split at
-//               |  (−2, −1.15)    |    (2, −1.15)   |      its midpoint into 2·level + 1 equal
-//     y = −2.89 +-----------------+-----------------+      cells, so the sides meet conformingly.
+//               |    cylinder 0   |    cylinder 1   |      them; every cell side is split at its
+//               |  (−2, −1.15)    |    (2, −1.15)   |      midpoint, each half into 2·level + 1
+//     y = −2.89 +-----------------+-----------------+      equal cells: the sides meet conformingly.
 //             x = −4     −2       0        2        4
 //
 // The four corner pieces are plain blocks (one element layer per cell layer of the cylinders'
@@ -220,7 +231,8 @@ void append_merging(mesh::Mesh<Hex>& a, const mesh::Mesh<Hex>& b, double toleran
 {
   using Key = std::array<long long, 3>;
   auto key = [&](const mesh::Point3& p) {
-    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance), std::llround(p[2] / tolerance)};
+    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance),
+               std::llround(p[2] / tolerance)};
   };
   std::map<Key, int> index;
   for (int i = 0; i < a.n_nodes(); ++i) index.emplace(key(a.nodes[static_cast<std::size_t>(i)]), i);
@@ -242,7 +254,7 @@ Layout enclosing_box(int level, double grading)
   Layout l{"enclosing", {}, {}, {}};
   const Centres c = triangle();
   const double half_x = 0.5 * side, half_y = 0.5 * (c[2][1] - c[0][1]);  // 2a, √3 a: the rows meet
-  const double box_depth = draft + 0.5 * radius;                          // as the separate boxes
+  const double box_depth = draft + 0.5 * radius;                         // as the separate boxes
   mesh::ShapeOptions o = cylinder_options(level, grading);
   o.box = {half_x, half_y, box_depth};
   std::vector<mesh::BodyMesh<Hex>> cells;
@@ -264,7 +276,8 @@ Layout enclosing_box(int level, double grading)
   const mesh::BoxExtents& cell0 = cells[0].box;
   std::vector<double> z;
   for (const auto& p : cells[0].mesh.nodes)
-    if (std::abs(p[0] - cell0.x_max) < 1e-9 && std::abs(p[1] - cell0.y_max) < 1e-9) z.push_back(p[2]);
+    if (std::abs(p[0] - cell0.x_max) < 1e-9 && std::abs(p[1] - cell0.y_max) < 1e-9)
+      z.push_back(p[2]);
   std::sort(z.begin(), z.end());
   std::vector<double> z_cells;  // cell boundaries, bottom to top
   for (std::size_t i = 0; i < z.size(); i += 2) z_cells.push_back(z[i]);
@@ -274,13 +287,20 @@ Layout enclosing_box(int level, double grading)
   const int m = 2 * level + 1;
   const double y0 = c[0][1] + half_y, y1 = c[2][1], y2 = box.y_max;
   std::vector<mesh::Block> fillers;
-  for (const auto& [x0, x1] : {std::pair{box.x_min, c[2][0] - half_x}, std::pair{c[2][0] + half_x, box.x_max}})
+  for (const auto& [x0, x1] :
+       {std::pair{box.x_min, c[2][0] - half_x}, std::pair{c[2][0] + half_x, box.x_max}})
     for (const auto& [ya, yb] : {std::pair{y0, y1}, std::pair{y1, y2}})
       for (std::size_t k = 0; k + 1 < z_cells.size(); ++k) {
         mesh::Block b;  // vertices in the Hex8 order: (−,−,−) (+,−,−) (+,+,−) (−,+,−), then z = zb
         const double za = z_cells[k], zb = z_cells[k + 1];
-        b.vertices = {{{x0, ya, za}, {x1, ya, za}, {x1, yb, za}, {x0, yb, za},
-                       {x0, ya, zb}, {x1, ya, zb}, {x1, yb, zb}, {x0, yb, zb}}};
+        b.vertices = {{{x0, ya, za},
+                       {x1, ya, za},
+                       {x1, yb, za},
+                       {x0, yb, za},
+                       {x0, ya, zb},
+                       {x1, ya, zb},
+                       {x1, yb, zb},
+                       {x0, yb, zb}}};
         b.n_cells = {m, m, 1};
         fillers.push_back(b);
       }
@@ -301,7 +321,10 @@ Layout enclosing_box(int level, double grading)
 
 // ---------------------------------------------------------------------------------------------
 // 3. The boxes' irregular frequencies, as ka (ν_mn = ω²/g → k by the dispersion relation).
-double ka_of_nu(double nu) { return hydro::Frequency::from_nu(nu, water).wavenumber() * radius; }
+double ka_of_nu(double nu)
+{
+  return hydro::Frequency::from_nu(nu, water).wavenumber() * radius;
+}
 
 /// The box irregular frequencies within 5 % of ν (every class: the triangle has no symmetry
 /// about any box's planes) as "(m,n) ka …", each (m, n) once (the separate boxes are alike);
@@ -314,7 +337,8 @@ std::string near_irregular(const Layout& l, double nu)
     for (const auto& f : bie::near_irregular_frequencies(box, nu, 0.05)) {
       if (!seen.insert({f.m, f.n}).second) continue;
       char s[64];
-      std::snprintf(s, sizeof s, "%s(%d,%d) ka %.3f", out.empty() ? "" : " ", f.m, f.n, ka_of_nu(f.nu));
+      std::snprintf(s, sizeof s, "%s(%d,%d) ka %.3f", out.empty() ? "" : " ", f.m, f.n,
+                    ka_of_nu(f.nu));
       out += s;
     }
   return out;
@@ -334,7 +358,10 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 /// Processor time of this process since `c0` (std::clock()): on a loaded machine the fair cost.
-double cpu_seconds_since(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
+double cpu_seconds_since(std::clock_t c0)
+{
+  return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
 
 Computed solve(const hydro::CoupledSystem<Hex>& system, const Layout& l, double nu)
 {
@@ -343,8 +370,8 @@ Computed solve(const hydro::CoupledSystem<Hex>& system, const Layout& l, double 
   const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);
   std::vector<double> headings;
   for (double h : headings_deg) headings.push_back(h * pi / 180);
-  const auto r = hydro::solve_frequency(system, hydro::make_green<green::FiniteDepthGreen>(f), f, headings,
-                                        hydro::ModeSet(l.reference_points));
+  const auto r = hydro::solve_frequency(system, hydro::make_green<green::FiniteDepthGreen>(f), f,
+                                        headings, hydro::ModeSet(l.reference_points));
   const int n = 3 * n_modes;
   auto at = [](int i) { return 6 * (i / n_modes) + i % n_modes; };  // table index → cfebi mode
   Computed c;
@@ -368,7 +395,8 @@ Computed solve(const hydro::CoupledSystem<Hex>& system, const Layout& l, double 
 
 /// Relative error of entry i of `value` against `ref`: |value − ref| / max(|ref|, 1 % of the
 /// largest |ref| of the group) — the group being the matrix (A or B) at this frequency, or the
-/// forces and moments on all cylinders for one heading (tests/coupled/test_truncated_cylinder_array.cpp).
+/// forces and moments on all cylinders for one heading
+/// (tests/coupled/test_truncated_cylinder_array.cpp).
 template <class M>
 double relative_error(const M& value, const M& ref, Eigen::Index i)
 {
@@ -387,7 +415,8 @@ struct Worst {
 
 std::string entry_name(int i)
 {
-  return "b" + std::to_string(i / n_modes) + " " + mode_names[static_cast<std::size_t>(i % n_modes)];
+  return "b" + std::to_string(i / n_modes) + " " +
+         mode_names[static_cast<std::size_t>(i % n_modes)];
 }
 
 std::vector<double> parse_list(const char* s)
@@ -406,22 +435,32 @@ int main(int argc, char** argv)
   int level = 1;
   double grading = 1.0, check = -1;
   bool enclosing = false, csv = false, mesh_only = false;
-  std::string reference_path = std::string(CFEBI_SOURCE_DIR) + "/tests/data/truncated_cylinder_array_ky.csv";
+  std::string reference_path =
+      std::string(CFEBI_SOURCE_DIR) + "/tests/data/truncated_cylinder_array_ky.csv";
   std::vector<double> kas{0.5, 1.0, 2.0};
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "--enclosing")) enclosing = true;
-    else if (!std::strcmp(argv[i], "--csv")) csv = true;
-    else if (!std::strcmp(argv[i], "--mesh-only")) mesh_only = true;
-    else if (!std::strcmp(argv[i], "--level") && i + 1 < argc) level = std::atoi(argv[++i]);
-    else if (!std::strcmp(argv[i], "--grading") && i + 1 < argc) grading = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--ka") && i + 1 < argc) kas = parse_list(argv[++i]);
-    else if (!std::strcmp(argv[i], "--check") && i + 1 < argc) check = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--reference") && i + 1 < argc) reference_path = argv[++i];
+    if (!std::strcmp(argv[i], "--enclosing"))
+      enclosing = true;
+    else if (!std::strcmp(argv[i], "--csv"))
+      csv = true;
+    else if (!std::strcmp(argv[i], "--mesh-only"))
+      mesh_only = true;
+    else if (!std::strcmp(argv[i], "--level") && i + 1 < argc)
+      level = std::atoi(argv[++i]);
+    else if (!std::strcmp(argv[i], "--grading") && i + 1 < argc)
+      grading = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--ka") && i + 1 < argc)
+      kas = parse_list(argv[++i]);
+    else if (!std::strcmp(argv[i], "--check") && i + 1 < argc)
+      check = std::atof(argv[++i]);
+    else if (!std::strcmp(argv[i], "--reference") && i + 1 < argc)
+      reference_path = argv[++i];
     else {
-      std::fprintf(stderr,
-                   "usage: %s [--enclosing] [--level N] [--grading g] [--ka a,b,...] [--mesh-only] [--csv] "
-                   "[--check rel] [--reference truncated_cylinder_array_ky.csv]\n",
-                   argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--enclosing] [--level N] [--grading g] [--ka a,b,...] [--mesh-only] [--csv] "
+          "[--check rel] [--reference truncated_cylinder_array_ky.csv]\n",
+          argv[0]);
       return 2;
     }
   }
@@ -434,17 +473,21 @@ int main(int argc, char** argv)
   const double mesh_seconds = seconds_since(t_mesh);
   const bie::BoundarySurface<element::Quad8> surface = bie::extract_surface(l.mesh);
   if (!csv) {
-    std::printf("3 floating cylinders a = 1, T = 1, d = 3, triangle of side 4; %s; level %d, edge grading %g\n",
+    std::printf("3 floating cylinders a = 1, T = 1, d = 3, triangle of side 4; %s; "
+                "level %d, edge grading %g\n",
                 enclosing ? "ONE box around all three" : "each in its own box", level, grading);
-    std::printf("mesh: %d nodes, %d elements, %d nodes on S_J (%d boxes; meshed in %.2f s)\n", l.mesh.n_nodes(),
-                l.mesh.n_elements(), surface.n_potential(), static_cast<int>(l.boxes.size()), mesh_seconds);
+    std::printf("mesh: %d nodes, %d elements, %d nodes on S_J (%d boxes; meshed in %.2f s)\n",
+                l.mesh.n_nodes(), l.mesh.n_elements(), surface.n_potential(),
+                static_cast<int>(l.boxes.size()), mesh_seconds);
     for (const auto& b : l.boxes)
-      std::printf("box [%.3f, %.3f] x [%.3f, %.3f] x [-%.2f, 0]\n", b.center_x - b.half_x, b.center_x + b.half_x,
-                  b.center_y - b.half_y, b.center_y + b.half_y, b.depth);
-    // every box of a layout has the same shape: the first one's irregular frequencies up to ka = 2.1
+      std::printf("box [%.3f, %.3f] x [%.3f, %.3f] x [-%.2f, 0]\n", b.center_x - b.half_x,
+                  b.center_x + b.half_x, b.center_y - b.half_y, b.center_y + b.half_y, b.depth);
+    // the boxes of a layout have one shape: the first one's irregular frequencies to ka = 2.1
     const auto list = bie::irregular_frequencies(l.boxes[0], 2.1 * std::tanh(2.1 * depth));
-    std::printf("irregular frequencies of %s below ka = 2.1: %zu\n", enclosing ? "the box" : "each box", list.size());
-    for (const auto& f : list) std::printf("  (%d,%d) nu a = %.4f  ka = %.4f\n", f.m, f.n, f.nu, ka_of_nu(f.nu));
+    std::printf("irregular frequencies of %s below ka = 2.1: %zu\n",
+                enclosing ? "the box" : "each box", list.size());
+    for (const auto& f : list)
+      std::printf("  (%d,%d) nu a = %.4f  ka = %.4f\n", f.m, f.n, f.nu, ka_of_nu(f.nu));
   }
   if (mesh_only) return 0;
 
@@ -452,17 +495,20 @@ int main(int argc, char** argv)
   // 4. and 5. Per frequency: solve, compare, print.
   const auto t_setup = std::chrono::steady_clock::now();
   const std::clock_t c_setup = std::clock();
-  const green::FiniteDepthGreen g0 = hydro::make_green<green::FiniteDepthGreen>(hydro::Frequency::from_nu(0.5, water));
+  const green::FiniteDepthGreen g0 =
+      hydro::make_green<green::FiniteDepthGreen>(hydro::Frequency::from_nu(0.5, water));
   const hydro::CoupledSystem<Hex> system(l.mesh, bie::singular_model(g0));
   (void)system.condensation_info();  // the frequency-independent part, done once
   const double setup_seconds = seconds_since(t_setup), setup_cpu = cpu_seconds_since(c_setup);
-  std::fprintf(csv ? stderr : stdout, "setup (K_s condensed onto S_F and S_J, static operators): %.1f s (%.1f s CPU)\n",
+  std::fprintf(csv ? stderr : stdout,
+               "setup (K_s condensed onto S_F and S_J, static operators): %.1f s (%.1f s CPU)\n",
                setup_seconds, setup_cpu);
   if (csv)
-    std::printf("ka,layout,level,grading,quantity,body,mode,body2,mode2,heading_deg,cfebi_re,cfebi_im,ky_re,ky_im,"
-                "relative_error,near_irregular\n");
+    std::printf("ka,layout,level,grading,quantity,body,mode,body2,mode2,heading_deg,"
+                "cfebi_re,cfebi_im,ky_re,ky_im,relative_error,near_irregular\n");
 
-  Worst worst_x, worst_a, worst_b;  // over the frequencies with a reference and clear of irregular frequencies
+  // over the frequencies with a reference and clear of irregular frequencies
+  Worst worst_x, worst_a, worst_b;
   std::vector<double> frequency_seconds, frequency_cpu;
   std::string flagged;
   const int n = 3 * n_modes;
@@ -495,7 +541,9 @@ int main(int argc, char** argv)
         for (int i = 0; i < n; ++i) {
           e(i) = relative_error(c.force.at(h), x, i);
           max_x = std::max(max_x, e(i));
-          if (counts) worst_x.take(e(i), tag("X", entry_name(i) + ", heading " + std::to_string(static_cast<int>(h))));
+          if (counts)
+            worst_x.take(
+                e(i), tag("X", entry_name(i) + ", heading " + std::to_string(static_cast<int>(h))));
         }
         ex[h] = e;
       }
@@ -514,53 +562,66 @@ int main(int argc, char** argv)
 
     if (csv) {
       auto row = [&](const char* q, int i, int j, double h, C v, C r, double e) {
-        std::printf("%.17g,%s,%d,%g,%s,%d,%d,%d,%d,%g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", ka, l.name.c_str(), level,
-                    grading, q, i / n_modes, i % n_modes + 1, j < 0 ? -1 : j / n_modes, j < 0 ? -1 : j % n_modes + 1,
-                    h, v.real(), v.imag(), r.real(), r.imag(), ref ? e : -1.0, near.empty() ? 0 : 1);
+        std::printf("%.17g,%s,%d,%g,%s,%d,%d,%d,%d,%g,%.17g,%.17g,%.17g,%.17g,%.17g,%d\n", ka,
+                    l.name.c_str(), level, grading, q, i / n_modes, i % n_modes + 1,
+                    j < 0 ? -1 : j / n_modes, j < 0 ? -1 : j % n_modes + 1, h, v.real(), v.imag(),
+                    r.real(), r.imag(), ref ? e : -1.0, near.empty() ? 0 : 1);
       };
       for (const double h : headings_deg)
         for (int i = 0; i < n; ++i)
-          row("X", i, -1, h, c.force.at(h)(i), ref ? ref->force.at(h)(i) : C(NAN), ref ? ex[h](i) : 0);
+          row("X", i, -1, h, c.force.at(h)(i), ref ? ref->force.at(h)(i) : C(NAN),
+              ref ? ex[h](i) : 0);
       for (int i = 0; i < n; ++i)
         for (int j = i; j < n; ++j) {
           row("A", i, j, -1, c.added_mass(i, j), ref ? ref->added_mass(i, j) : NAN, ea(i, j));
           row("B", i, j, -1, c.damping(i, j), ref ? ref->damping(i, j) : NAN, eb(i, j));
         }
-      std::fprintf(stderr, "ka = %g: solved in %.1f s (%.1f s CPU)%s%s\n", ka, c.seconds, c.cpu_seconds,
-                   near.empty() ? "" : ", near ", near.c_str());
+      std::fprintf(stderr, "ka = %g: solved in %.1f s (%.1f s CPU)%s%s\n", ka, c.seconds,
+                   c.cpu_seconds, near.empty() ? "" : ", near ", near.c_str());
       continue;
     }
 
-    std::printf("\nka = %g (nu a = %.4f): solved in %.1f s (%.1f s CPU), Haskind vs direct %.1e%s%s\n", ka, nu * radius,
-                c.seconds, c.cpu_seconds, c.haskind, near.empty() ? "" : "\n  ** within 5 % of irregular frequencies of the box: ",
-                near.c_str());
+    std::printf(
+        "\nka = %g (nu a = %.4f): solved in %.1f s (%.1f s CPU), Haskind vs direct %.1e%s%s\n", ka,
+        nu * radius, c.seconds, c.cpu_seconds, c.haskind,
+        near.empty() ? "" : "\n  ** within 5 % of irregular frequencies of the box: ",
+        near.c_str());
     if (!ref) std::printf("  (no row of the reference table at this ka)\n");
-    std::printf("exciting forces, heading 0 (forces / rho g A a^2, moments / rho g A a^3)\n"
-                " cyl  quantity  |X| cfebi    |X| KY    rel err\n");
+    std::printf(
+        "exciting forces, heading 0 (forces / rho g A a^2, moments / rho g A a^3)\n"
+        " cyl  quantity  |X| cfebi    |X| KY    rel err\n");
     for (int i = 0; i < n; ++i) {
       const C x = c.force.at(0.0)(i);
       if (ref)
-        std::printf("%4d  %-8s %9.5f  %9.5f  %9.2e\n", i / n_modes, mode_names[static_cast<std::size_t>(i % n_modes)],
-                    std::abs(x), std::abs(ref->force.at(0.0)(i)), ex[0.0](i));
+        std::printf("%4d  %-8s %9.5f  %9.5f  %9.2e\n", i / n_modes,
+                    mode_names[static_cast<std::size_t>(i % n_modes)], std::abs(x),
+                    std::abs(ref->force.at(0.0)(i)), ex[0.0](i));
       else
-        std::printf("%4d  %-8s %9.5f\n", i / n_modes, mode_names[static_cast<std::size_t>(i % n_modes)], std::abs(x));
+        std::printf("%4d  %-8s %9.5f\n", i / n_modes,
+                    mode_names[static_cast<std::size_t>(i % n_modes)], std::abs(x));
     }
     // sway and heave of every body, and two cross-body entries
-    const std::vector<std::pair<int, int>> entries{{1, 1}, {2, 2}, {6, 6}, {7, 7}, {11, 11}, {12, 12}, {2, 7}, {1, 11}};
-    std::printf("added mass A / rho a^3, damping B / rho omega a^3\n"
-                " entry                 A cfebi      A KY    rel err    B cfebi      B KY    rel err\n");
+    const std::vector<std::pair<int, int>> entries{{1, 1},   {2, 2},   {6, 6}, {7, 7},
+                                                   {11, 11}, {12, 12}, {2, 7}, {1, 11}};
+    std::printf(
+        "added mass A / rho a^3, damping B / rho omega a^3\n"
+        " entry                 A cfebi      A KY    rel err    B cfebi      B KY    rel err\n");
     for (const auto& [i, j] : entries) {
       const std::string name = entry_name(i) + " - " + entry_name(j);
       if (ref)
-        std::printf(" %-19s %9.5f  %9.5f  %9.2e  %9.5f  %9.5f  %9.2e\n", name.c_str(), c.added_mass(i, j),
-                    ref->added_mass(i, j), ea(i, j), c.damping(i, j), ref->damping(i, j), eb(i, j));
+        std::printf(" %-19s %9.5f  %9.5f  %9.2e  %9.5f  %9.5f  %9.2e\n", name.c_str(),
+                    c.added_mass(i, j), ref->added_mass(i, j), ea(i, j), c.damping(i, j),
+                    ref->damping(i, j), eb(i, j));
       else
-        std::printf(" %-19s %9.5f             %9.5f\n", name.c_str(), c.added_mass(i, j), c.damping(i, j));
+        std::printf(" %-19s %9.5f             %9.5f\n", name.c_str(), c.added_mass(i, j),
+                    c.damping(i, j));
     }
     if (ref)
-      std::printf("largest relative errors at this ka (3 headings x 15 forces; 15 x 15 A and B): X %.2e  A %.2e  "
-                  "B %.2e\n",
-                  max_x, max_a, max_b);
+      std::printf(
+          "largest relative errors at this ka (3 headings x 15 forces; 15 x 15 A and B): X %.2e  A "
+          "%.2e  "
+          "B %.2e\n",
+          max_x, max_a, max_b);
   }
 
   double mean = 0, mean_cpu = 0;
@@ -571,18 +632,24 @@ int main(int argc, char** argv)
   const double worst = std::max({worst_x.value, worst_a.value, worst_b.value});
   {
     std::FILE* out = csv ? stderr : stdout;  // the CSV keeps stdout to itself
-    std::fprintf(out, "\nsummary: %s, level %d, grading %g: %d nodes, %d elements, %d on S_J; setup %.1f s (%.1f s "
-                 "CPU), %.1f s per frequency (%.1f s CPU)\n",
-                 l.name.c_str(), level, grading, l.mesh.n_nodes(), l.mesh.n_elements(), surface.n_potential(),
-                 setup_seconds, setup_cpu, mean, mean_cpu);
-    if (!flagged.empty()) std::fprintf(out, "within 5 %% of an irregular frequency (not counted below): ka = %s\n", flagged.c_str());
-    std::fprintf(out, "largest relative errors: X %.2e (%s)\n                         A %.2e (%s)\n                   "
-                "      B %.2e (%s)\n",
-                worst_x.value, worst_x.where.c_str(), worst_a.value, worst_a.where.c_str(), worst_b.value,
-                worst_b.where.c_str());
+    std::fprintf(out,
+                 "\nsummary: %s, level %d, grading %g: %d nodes, %d elements, %d on S_J; "
+                 "setup %.1f s (%.1f s CPU), %.1f s per frequency (%.1f s CPU)\n",
+                 l.name.c_str(), level, grading, l.mesh.n_nodes(), l.mesh.n_elements(),
+                 surface.n_potential(), setup_seconds, setup_cpu, mean, mean_cpu);
+    if (!flagged.empty())
+      std::fprintf(out, "within 5 %% of an irregular frequency (not counted below): ka = %s\n",
+                   flagged.c_str());
+    std::fprintf(out,
+                 "largest relative errors: X %.2e (%s)\n"
+                 "                         A %.2e (%s)\n"
+                 "                         B %.2e (%s)\n",
+                 worst_x.value, worst_x.where.c_str(), worst_a.value, worst_a.where.c_str(),
+                 worst_b.value, worst_b.where.c_str());
   }
   if (check > 0) {
-    std::fprintf(csv ? stderr : stdout, "largest relative error %.3e (limit %.3e): %s\n", worst, check, worst <= check ? "PASS" : "FAIL");
+    std::fprintf(csv ? stderr : stdout, "largest relative error %.3e (limit %.3e): %s\n", worst,
+                 check, worst <= check ? "PASS" : "FAIL");
     return worst <= check ? 0 : 1;
   }
   return 0;
