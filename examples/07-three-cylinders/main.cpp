@@ -1,19 +1,17 @@
-// Run:   ./07-three-cylinders                  three floating cylinders, each in its own box, level
-// 1,
-//                                              ka = 0.5, 1, 2 (against Kagemoto & Yue)
-//        ./07-three-cylinders --enclosing      one box around all three instead
-//        ./07-three-cylinders --level 2        finer mesh (elements per 45° of arc = 2·level + 1)
-//        ./07-three-cylinders --grading 8      bottom-edge cell h/8 (default 1: uniform cells)
-//        ./07-three-cylinders --ka 0.5,1.3     other frequencies (k the wavenumber, k tanh kd =
-//        ω²/g)
-//        ./07-three-cylinders --mesh-only      the meshes and the boxes' irregular frequencies, no
-//        solve
-//        ./07-three-cylinders --csv            CSV:
-//        ka,layout,level,grading,quantity,body,mode,body2,mode2,
-//                                              heading_deg,cfebi_re,cfebi_im,ky_re,ky_im,relative_error,near_irregular
-//        ./07-three-cylinders --check 1e-2     exit code 1 if any relative error exceeds 1e-2
-//        ./07-three-cylinders --reference FILE the Kagemoto & Yue table (default: the source tree's
-//                                              tests/data/truncated_cylinder_array_ky.csv)
+// Run:   ./07-three-cylinders                   three floating cylinders, each in its own box,
+//                                               level 1, ka = 0.5, 1, 2 (against Kagemoto & Yue)
+//        ./07-three-cylinders --enclosing       one box around all three instead
+//        ./07-three-cylinders --symmetry none   the whole mesh (default x: its half x >= 0)
+//        ./07-three-cylinders --level 2         finer mesh (elements per 45° of arc = 2·level + 1)
+//        ./07-three-cylinders --grading 8       bottom-edge cell h/8 (default 1: uniform cells)
+//        ./07-three-cylinders --ka 0.5,1.3      other frequencies (k tanh kd = ω²/g)
+//        ./07-three-cylinders --mesh-only       the meshes and the boxes' irregular frequencies
+//        ./07-three-cylinders --csv             CSV: ka,layout,level,grading,quantity,body,mode,
+//                                               body2,mode2,heading_deg,cfebi_re,cfebi_im,ky_re,
+//                                               ky_im,relative_error,near_irregular
+//        ./07-three-cylinders --check 1e-2      exit code 1 if any relative error exceeds 1e-2
+//        ./07-three-cylinders --reference FILE  the Kagemoto & Yue table (default: the source
+//                                               tree's tests/data/truncated_cylinder_array_ky.csv)
 //
 // What:  the first three-dimensional system of Eatock Taylor & Zietsman: three floating vertical
 //        cylinders (radius a = 1, draft T = a, depth d = 3a) at the corners of an equilateral
@@ -45,9 +43,11 @@
 #include <cfebi/green/finite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/symmetric_system.hpp>
 #include <cfebi/mesh/block_mesher.hpp>
 #include <cfebi/mesh/quality.hpp>
 #include <cfebi/mesh/shapes.hpp>
+#include <cfebi/symmetry.hpp>
 
 #include <Eigen/Dense>
 
@@ -61,7 +61,9 @@
 #include <cstring>
 #include <ctime>
 #include <fstream>
+#include <functional>
 #include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 #include <string>
@@ -363,7 +365,8 @@ double cpu_seconds_since(std::clock_t c0)
   return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
 }
 
-Computed solve(const hydro::CoupledSystem<Hex>& system, const Layout& l, double nu)
+template <class System>
+Computed solve(const System& system, const Layout& l, double nu)
 {
   const auto t0 = std::chrono::steady_clock::now();
   const std::clock_t c0 = std::clock();
@@ -434,13 +437,17 @@ int main(int argc, char** argv)
 {
   int level = 1;
   double grading = 1.0, check = -1;
-  bool enclosing = false, csv = false, mesh_only = false;
+  bool enclosing = false, csv = false, mesh_only = false, symmetric = true;
   std::string reference_path =
       std::string(CFEBI_SOURCE_DIR) + "/tests/data/truncated_cylinder_array_ky.csv";
   std::vector<double> kas{0.5, 1.0, 2.0};
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--enclosing"))
       enclosing = true;
+    else if (!std::strcmp(argv[i], "--symmetry") && i + 1 < argc && !std::strcmp(argv[i + 1], "none"))
+      symmetric = false, ++i;
+    else if (!std::strcmp(argv[i], "--symmetry") && i + 1 < argc && !std::strcmp(argv[i + 1], "x"))
+      symmetric = true, ++i;
     else if (!std::strcmp(argv[i], "--csv"))
       csv = true;
     else if (!std::strcmp(argv[i], "--mesh-only"))
@@ -458,7 +465,7 @@ int main(int argc, char** argv)
     else {
       std::fprintf(
           stderr,
-          "usage: %s [--enclosing] [--level N] [--grading g] [--ka a,b,...] [--mesh-only] [--csv] "
+          "usage: %s [--enclosing] [--symmetry x|none] [--level N] [--grading g] [--ka a,b,...] [--mesh-only] [--csv] "
           "[--check rel] [--reference truncated_cylinder_array_ky.csv]\n",
           argv[0]);
       return 2;
@@ -497,8 +504,25 @@ int main(int argc, char** argv)
   const std::clock_t c_setup = std::clock();
   const green::FiniteDepthGreen g0 =
       hydro::make_green<green::FiniteDepthGreen>(hydro::Frequency::from_nu(0.5, water));
-  const hydro::CoupledSystem<Hex> system(l.mesh, bie::singular_model(g0));
-  (void)system.condensation_info();  // the frequency-independent part, done once
+  // The triangle is symmetric about x = 0 (cylinder 2 on the plane, 0 and 1 mirror twins): by
+  // default it is solved on its half, irrep by irrep (hydro::SymmetricCoupledSystem; the same
+  // results as the whole mesh to round-off); --symmetry none solves the whole mesh.
+  std::function<Computed(double)> solve_at;
+  if (symmetric) {
+    using X = symmetry::ReflectionX;
+    const auto half = std::make_shared<mesh::Mesh<Hex>>(symmetry::fundamental_part<X>(l.mesh));
+    const auto system = std::make_shared<hydro::SymmetricCoupledSystem<Hex, X>>(
+        *half, bie::singular_model(g0), symmetry::mesh_body_permutation<X>(l.mesh), hydro::SolveStrategy::frontal,
+        symmetry::mesh_box_permutation<X>(l.mesh));
+    for (int chi = 0; chi < X::order; ++chi) (void)system->condensation_info(chi);
+    std::printf("symmetry: x = 0, %d of %d nodes solved per irrep\n", half->n_nodes(), l.mesh.n_nodes());
+    solve_at = [half, system, &l](double nu) { return solve(*system, l, nu); };
+  } else {
+    const auto system = std::make_shared<hydro::CoupledSystem<Hex>>(l.mesh, bie::singular_model(g0));
+    (void)system->condensation_info();  // the frequency-independent part, done once
+    std::printf("symmetry: none, %d nodes\n", l.mesh.n_nodes());
+    solve_at = [system, &l](double nu) { return solve(*system, l, nu); };
+  }
   const double setup_seconds = seconds_since(t_setup), setup_cpu = cpu_seconds_since(c_setup);
   std::fprintf(csv ? stderr : stdout,
                "setup (K_s condensed onto S_F and S_J, static operators): %.1f s (%.1f s CPU)\n",
@@ -515,7 +539,7 @@ int main(int argc, char** argv)
   for (const double ka : kas) {
     const double nu = ka * std::tanh(ka * depth) / radius;
     const std::string near = near_irregular(l, nu);
-    const Computed c = solve(system, l, nu);
+    const Computed c = solve_at(nu);
     frequency_seconds.push_back(c.seconds);
     frequency_cpu.push_back(c.cpu_seconds);
     const auto it = reference.find(std::round(ka * 1e9) / 1e9);

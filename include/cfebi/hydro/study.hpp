@@ -395,12 +395,13 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
     } else {
       const mesh::Mesh<E> fundamental = symmetry::fundamental_part<G>(combined);
       const auto bodies = symmetry::mesh_body_permutation<G>(combined);
+      const auto boxes = symmetry::mesh_box_permutation<G>(combined);
       out.n_solved_nodes = fundamental.n_nodes();
       if (model.symmetry != SymmetryChoice::none) {
-        const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies);
+        const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies, SolveStrategy::frontal, boxes);
         sweep(green_type, system);
       } else {
-        const auto problem = mirror_completed_problem<G>(fundamental, bodies);
+        const auto problem = mirror_completed_problem<G>(fundamental, bodies, boxes);
         const CoupledSystem<E> system(problem.mesh(), problem.surface(), sm);
         out.n_solved_nodes = problem.mesh().n_nodes();
         sweep(green_type, system);

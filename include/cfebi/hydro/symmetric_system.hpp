@@ -61,10 +61,12 @@ struct MirrorCompletedProblem {
 template <symmetry::SymmetryGroup G, class E>
 MirrorCompletedProblem<G, E> mirror_completed_problem(const mesh::Mesh<E>& fundamental,
                                                       const bie::BoundarySurface<typename E::FaceElement>& fundamental_surface,
-                                                      const symmetry::BodyPermutation<G>& bodies = {})
+                                                      const symmetry::BodyPermutation<G>& bodies = {},
+                                                      const symmetry::BodyPermutation<G>& boxes = {})
 {
-  MirrorCompletedProblem<G, E> p{symmetry::mirror_complete<G>(fundamental, bodies),
-                                 bie::mirror_completion<G>(fundamental_surface, bodies)};
+  const symmetry::BodyPermutation<G>& box_map = boxes.n_bodies() > 0 ? boxes : bodies;
+  MirrorCompletedProblem<G, E> p{symmetry::mirror_complete<G>(fundamental, bodies, boxes),
+                                 bie::mirror_completion<G>(fundamental_surface, box_map)};
   auto& s = p.completion.surface;
   for (int g = 0; g < G::order; ++g)
     for (int j = 0; j < fundamental_surface.n_potential(); ++j)
@@ -76,9 +78,10 @@ MirrorCompletedProblem<G, E> mirror_completed_problem(const mesh::Mesh<E>& funda
 /// The same from the fundamental mesh alone (its S_J surface extracted).
 template <symmetry::SymmetryGroup G, class E>
 MirrorCompletedProblem<G, E> mirror_completed_problem(const mesh::Mesh<E>& fundamental,
-                                                      const symmetry::BodyPermutation<G>& bodies = {})
+                                                      const symmetry::BodyPermutation<G>& bodies = {},
+                                                      const symmetry::BodyPermutation<G>& boxes = {})
 {
-  return mirror_completed_problem<G>(fundamental, bie::extract_surface(fundamental), bodies);
+  return mirror_completed_problem<G>(fundamental, bie::extract_surface(fundamental), bodies, boxes);
 }
 
 template <class E, symmetry::SymmetryGroup G, class VolumeRule = fem::DefaultRule<E>,
@@ -95,13 +98,15 @@ class SymmetricCoupledSystem {
   using Complex = std::complex<double>;
   static constexpr int n_irreps = G::order;
 
-  /// `fundamental`: the mesh of the fundamental domain; `bodies`: π_g on the body and box tag ids
-  /// for mirror twins (empty: every body is mapped onto itself, i.e. lies on the mirrors).
+  /// `fundamental`: the mesh of the fundamental domain; `bodies`: π_g on the body ids for mirror
+  /// twins (empty: every body is mapped onto itself, i.e. lies on the mirrors); `boxes`: π_g on
+  /// the box ids (empty: as `bodies`, box b holding body b).
   SymmetricCoupledSystem(const mesh::Mesh<E>& fundamental, const bie::SingularModel& model,
-                         const symmetry::BodyPermutation<G>& bodies = {}, SolveStrategy strategy = SolveStrategy::frontal)
+                         const symmetry::BodyPermutation<G>& bodies = {}, SolveStrategy strategy = SolveStrategy::frontal,
+                         const symmetry::BodyPermutation<G>& boxes = {})
       : fundamental_(fundamental),
         fundamental_surface_(bie::extract_surface(fundamental)),
-        problem_(mirror_completed_problem<G>(fundamental, fundamental_surface_, bodies)),
+        problem_(mirror_completed_problem<G>(fundamental, fundamental_surface_, bodies, boxes)),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(fundamental)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(fundamental, mesh::BoundaryKind::free_surface)),
         static_(bie::symmetrized_static_operators<G>(fundamental_surface_, model)),

@@ -125,13 +125,15 @@ void check_fundamental_mesh(const mesh::Mesh<E>& m, const char* where)
 }
 
 /// The mirror completion of a fundamental mesh (see the file comment). `bodies` (optional) maps
-/// the tag ids of bodies and boxes, π_g(b) = bodies.image[g][b]; ids outside its range map onto
-/// themselves.
+/// the body ids, π_g(b) = bodies.image[g][b], and `boxes` the box ids (empty: as `bodies`, box b
+/// holding body b); ids outside their range map onto themselves.
 template <SymmetryGroup G, class E>
-MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation<G>& bodies = {})
+MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation<G>& bodies = {},
+                                   const BodyPermutation<G>& boxes = {})
 {
   check_fundamental_mesh<G>(m, "mirror_complete");
   if (bodies.n_bodies() > 0) check(bodies);
+  if (boxes.n_bodies() > 0) check(boxes);
   MirroredMesh<G, E> out;
   auto& full = out.mesh;
   double scale = 0;
@@ -159,9 +161,10 @@ MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation
     }
   }
   const auto r = detail::reference_reflection<E>();
-  const auto map_id = [&](int g, int id) {
-    if (bodies.n_bodies() == 0 || id < 0 || id >= bodies.n_bodies()) return id;
-    return bodies.image[static_cast<std::size_t>(g)][static_cast<std::size_t>(id)];
+  const auto map_id = [&](int g, int id, bool body) {
+    const BodyPermutation<G>& p = body || boxes.n_bodies() == 0 ? bodies : boxes;
+    if (p.n_bodies() == 0 || id < 0 || id >= p.n_bodies()) return id;
+    return p.image[static_cast<std::size_t>(g)][static_cast<std::size_t>(id)];
   };
   const int ne = m.n_elements();
   full.elements.reserve(static_cast<std::size_t>(G::order * ne));
@@ -180,7 +183,8 @@ MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation
       mesh::BoundaryFace image = f;
       image.element = g * ne + f.element;
       image.local_face = reversed ? detail::reflected_face<E>(r, f.local_face) : f.local_face;
-      if (f.tag.kind != mesh::BoundaryKind::other) image.tag.body = map_id(g, f.tag.body);
+      if (f.tag.kind != mesh::BoundaryKind::other)
+        image.tag.body = map_id(g, f.tag.body, f.tag.kind == mesh::BoundaryKind::body);
       if (f.tag.kind == mesh::BoundaryKind::box_face) image.tag.box_face = detail::mirrored_box_face(op, f.tag.box_face);
       full.boundary_faces.push_back(image);
     }
@@ -196,7 +200,8 @@ struct MirrorMatch {
   bool symmetric = false;
   int breaking_body = -1;    ///< the tag id of a body (or box) whose faces have no image, or −1
   std::string reason;        ///< why not, for a message
-  std::map<int, int> image;  ///< body / box id → the id of its mirror image
+  std::map<int, int> image;      ///< body id → the id of its mirror image
+  std::map<int, int> box_image;  ///< box id (box faces, free surface, seabed) → its image's
 };
 
 namespace detail {
@@ -262,11 +267,13 @@ MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
       return out;
     }
     if (!has_id) continue;
-    const auto [at, added] = out.image.try_emplace(info.id, it->second.id);
+    const bool body = info.kind == mesh::BoundaryKind::body;
+    auto& image = body ? out.image : out.box_image;
+    const auto [at, added] = image.try_emplace(info.id, it->second.id);
     if (!added && at->second != it->second.id) {
       out.breaking_body = info.id;
-      out.reason = "the faces of body (or box) " + std::to_string(info.id) + " have images on two different bodies in " +
-                   plane + " = 0";
+      out.reason = std::string("the faces of ") + (body ? "body " : "box ") + std::to_string(info.id) +
+                   " have images on two different " + (body ? "bodies" : "boxes") + " in " + plane + " = 0";
       return out;
     }
   }
@@ -291,10 +298,9 @@ MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
   return out;
 }
 
-/// The body permutation of G on the tag ids of a whole mesh symmetric under G (find_mirror of
-/// each mirror of G); ids 0 … max id, unused ids mapped onto themselves.
+namespace detail {
 template <SymmetryGroup G, class E>
-BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
+BodyPermutation<G> mesh_permutation(const mesh::Mesh<E>& m, bool boxes, const char* function)
 {
   int max_id = 0;
   for (const auto& f : m.boundary_faces) max_id = std::max(max_id, f.tag.body);
@@ -302,9 +308,8 @@ BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
   for (int axis = 0; axis < 2; ++axis) {
     if (!has_mirror<G>(axis)) continue;
     const MirrorMatch match = find_mirror(m, axis);
-    CFEBI_REQUIRE(match.symmetric, "mesh_body_permutation: the mesh is not symmetric about " << "xy"[axis] << " = 0: "
-                                                                                               << match.reason);
-    mirror[static_cast<std::size_t>(axis)] = match.image;
+    CFEBI_REQUIRE(match.symmetric, function << ": the mesh is not symmetric about " << "xy"[axis] << " = 0: " << match.reason);
+    mirror[static_cast<std::size_t>(axis)] = boxes ? match.box_image : match.image;
   }
   auto through = [&](int axis, int id) {
     const auto& map = mirror[static_cast<std::size_t>(axis)];
@@ -323,6 +328,23 @@ BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
   }
   check(p);
   return p;
+}
+}  // namespace detail
+
+/// The body permutation of G on the body ids of a whole mesh symmetric under G (find_mirror of
+/// each mirror of G); ids 0 … max id, unused ids mapped onto themselves.
+template <SymmetryGroup G, class E>
+BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
+{
+  return detail::mesh_permutation<G>(m, false, "mesh_body_permutation");
+}
+
+/// The same for the box ids (of box faces, free-surface and seabed faces). Usually box b holds
+/// body b and this is mesh_body_permutation; a box around several bodies makes them differ.
+template <SymmetryGroup G, class E>
+BodyPermutation<G> mesh_box_permutation(const mesh::Mesh<E>& m)
+{
+  return detail::mesh_permutation<G>(m, true, "mesh_box_permutation");
 }
 
 /// The fundamental part of a whole mesh symmetric under G: the elements in x ≥ 0 (if x = 0 is a
