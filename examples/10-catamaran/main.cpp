@@ -2,6 +2,7 @@
 //        ./10-catamaran --level 2              finer mesh (2·level + 1 elements per 45° of a column's arc)
 //        ./10-catamaran --periods 2.5,3,3.5    other wave periods (s)
 //        ./10-catamaran --levels 1,2,3         the convergence table: the same periods at each level
+//                                              (level 2 needs more than 14 GB of memory)
 //        ./10-catamaran --symmetry none        solve the whole (mirror-completed) mesh, not irrep by irrep
 //        ./10-catamaran --headings 24          equally spaced headings over 360° (must include 90°; 1: beam seas only)
 //        ./10-catamaran --axial 1              cells along the pontoons h long (default 3: up to 3 h
