@@ -30,10 +30,11 @@
 //        the cross-check); 3. one sweep; 4. the structure's equations of motion; 5. identities
 //        and checks; 6. the tables.
 //
-// Reference: R. Eatock Taylor & J. Zietsman, "A comparison of localized finite element
-//        formulations for two-dimensional wave diffraction and radiation problems" / the coupled
-//        element paper, section "Semisubmersible catamaran", Figs 19–21, Table 1 (mesh 11);
-//        F. Tasai, H. Arakawa & M. Kurihara (1970), the model tests. docs/examples/10-catamaran.md
+// Reference: R. Eatock Taylor & J. Zietsman, "Hydrodynamic loading on multi-component bodies",
+//        section "Semisubmersible catamaran", Figs 19–21, Table 1 (mesh 11); F. Tasai,
+//        H. Arakawa & M. Kurihara (1970), "A study of the motions of a semi submersible catamaran
+//        hull in regular waves", Rep. Res. Inst. Appl. Mech., Kyushu Univ. XVII, 9–32 (the model
+//        tests). docs/examples/10-catamaran.md
 //        gives the dimensions chosen where Fig 19 is not legible.
 
 #include <cfebi/bie/irregular_frequencies.hpp>
@@ -206,7 +207,7 @@ Identities identities(const Structure& st, const hydro::FrequencyResult& r, cons
 }
 
 // ---------------------------------------------------------------------------------------------
-// One level: the study solved, and what the tables need.
+// 3. One sweep: the study solved at one level (and axial ratio), and what the tables need.
 struct Row {
   double period, omega, a33, b33;
   C x3, rao, rao_coupled;
