@@ -22,8 +22,11 @@
 /// irreps (bie::symmetrized_frequency_operators). A column whose projection onto an irrep is zero
 /// (a rigid mode of another irrep) is not solved in that irrep.
 ///
-/// Measured (tests/coupled/test_symmetric_system.cpp): against CoupledSystem of the mirror-
-/// completed mesh and surface, A, B, X and X^H agree to ≤ 1e-9 of the largest entry (docs/accuracy.md).
+/// Measured (tests/coupled/test_symmetric_system.cpp, docs/accuracy.md): against CoupledSystem of
+/// the mirror-completed mesh and surface, A, B, X and X^H agree to ≤ 2.6e-14 of the largest entry,
+/// the potentials to ≤ 1.5e-13 and the S_J fluxes to ≤ 7.7e-12 (hemisphere, barge, truncated
+/// cylinder, one plane only, mirror twins). Cost (bench/bench_symmetry.cpp, docs/performance.md):
+/// per frequency 0.37–0.43 of the unreduced time with one plane, 0.12–0.23 with two.
 ///
 ///   const auto quarter = mesh::truncated_cylinder<element::Hex20>(1, 1, {.domain = mesh::Domain::quarter});
 ///   const hydro::SymmetricCoupledSystem<element::Hex20, symmetry::TwoPlanes> system(quarter.mesh, model);
