@@ -511,9 +511,9 @@ int main(int argc, char** argv)
   if (symmetric) {
     using X = symmetry::ReflectionX;
     const auto half = std::make_shared<mesh::Mesh<Hex>>(symmetry::fundamental_part<X>(l.mesh));
+    const auto [bodies, boxes] = symmetry::mesh_permutations<X>(l.mesh);
     const auto system = std::make_shared<hydro::SymmetricCoupledSystem<Hex, X>>(
-        *half, bie::singular_model(g0), symmetry::mesh_body_permutation<X>(l.mesh), hydro::SolveStrategy::frontal,
-        symmetry::mesh_box_permutation<X>(l.mesh));
+        *half, bie::singular_model(g0), bodies, hydro::SolveStrategy::frontal, boxes);
     for (int chi = 0; chi < X::order; ++chi) (void)system->condensation_info(chi);
     std::printf("symmetry: x = 0, %d of %d nodes solved per irrep\n", half->n_nodes(), l.mesh.n_nodes());
     solve_at = [half, system, &l](double nu) { return solve(*system, l, nu); };

@@ -143,7 +143,7 @@ Solver symmetric_solver(const Model& m)
   const auto model = bie::singular_model(green::FiniteDepthGreen(0.5, depth));
   const auto fundamental = std::make_shared<mesh::Mesh<element::Hex20>>(symmetry::fundamental_part<G>(m.mesh));
   const auto system = std::make_shared<hydro::SymmetricCoupledSystem<element::Hex20, G>>(
-      *fundamental, model, symmetry::mesh_body_permutation<G>(m.mesh));
+      *fundamental, model, symmetry::mesh_permutations<G>(m.mesh).bodies);
   const hydro::ModeSet modes(m.reference_points);
   return [fundamental, system, modes, water](double nu, const std::vector<double>& headings) {
     const hydro::Frequency f = hydro::Frequency::from_nu(nu, water);

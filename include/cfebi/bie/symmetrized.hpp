@@ -289,18 +289,6 @@ Eigen::MatrixXcd symmetrized_dirichlet_to_neumann(const BoundarySurface<F>& s,
   return D;
 }
 
-/// The box face onto which g maps face f (x_min ↔ x_max when s_x = −1, y_min ↔ y_max when s_y =
-/// −1).
-constexpr mesh::BoxFace mirror_face(const symmetry::Operation& g, mesh::BoxFace f)
-{
-  using mesh::BoxFace;
-  if (g.sx < 0 && (f == BoxFace::x_min || f == BoxFace::x_max))
-    return f == BoxFace::x_min ? BoxFace::x_max : BoxFace::x_min;
-  if (g.sy < 0 && (f == BoxFace::y_min || f == BoxFace::y_max))
-    return f == BoxFace::y_min ? BoxFace::y_max : BoxFace::y_min;
-  return f;
-}
-
 /// The full surface made of a fundamental surface and its images, with index maps:
 /// potential[g][j] is the full node at g x_j, flux[g][i] the full flux unknown that is the image
 /// of fundamental flux unknown i (fundamental unknowns keep their numbers: potential[0][j] = j,
@@ -369,7 +357,7 @@ MirrorCompletion<G, F> mirror_completion(const BoundarySurface<F>& s,
               ? boxes.image[static_cast<std::size_t>(g)]
                            [static_cast<std::size_t>(s.element_box[static_cast<std::size_t>(e)])]
               : s.element_box[static_cast<std::size_t>(e)];
-      const auto face = mirror_face(op, s.element_face[static_cast<std::size_t>(e)]);
+      const auto face = symmetry::mirror_box_face(op, s.element_face[static_cast<std::size_t>(e)]);
       const int image_element = g * ne + e;
       for (int a = 0; a < F::n_nodes; ++a) {
         const int a0 = reversed ? swap[a] : a;  // the fundamental local node imaged to local node a

@@ -328,7 +328,7 @@ class CoupledSystem {
   /// whole fluid region: faces tagged symmetry_x / symmetry_y are refused (SymmetricCoupledSystem).
   CoupledSystem(const mesh::Mesh<E>& mesh, const bie::SingularModel& model,
                 SolveStrategy strategy = SolveStrategy::frontal)
-      : CoupledSystem(mesh, checked_surface(mesh), model, strategy)
+      : CoupledSystem(mesh, bie::extract_surface(checked(mesh)), model, strategy)
   {
   }
 
@@ -337,7 +337,7 @@ class CoupledSystem {
   /// mirror-symmetric (symmetry::mirror_complete).
   CoupledSystem(const mesh::Mesh<E>& mesh, bie::BoundarySurface<Face> surface, const bie::SingularModel& model,
                 SolveStrategy strategy = SolveStrategy::frontal)
-      : mesh_(mesh),
+      : mesh_(checked(mesh)),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(mesh)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(mesh, mesh::BoundaryKind::free_surface)),
         surface_(std::move(surface)),
@@ -345,7 +345,6 @@ class CoupledSystem {
         strategy_(strategy),
         stage_(std::make_shared<Stage>())
   {
-    detail::check_symmetry_tags(mesh, false, false, "CoupledSystem");
     for (int j = 0; j < surface_.n_potential(); ++j)
       CFEBI_REQUIRE(surface_.mesh_node[static_cast<std::size_t>(j)] >= 0 &&
                         surface_.mesh_node[static_cast<std::size_t>(j)] < mesh.n_nodes(),
@@ -451,10 +450,11 @@ class CoupledSystem {
     std::unique_ptr<Condensation> condensation;
   };
 
-  static bie::BoundarySurface<Face> checked_surface(const mesh::Mesh<E>& mesh)
+  /// The mesh, refused if tagged with symmetry planes (before any assembly).
+  static const mesh::Mesh<E>& checked(const mesh::Mesh<E>& mesh)
   {
     detail::check_symmetry_tags(mesh, false, false, "CoupledSystem");
-    return bie::extract_surface(mesh);
+    return mesh;
   }
 
   void check_arguments(double nu, const Eigen::MatrixXcd& values, const char* what = "loads") const

@@ -394,8 +394,7 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
       sweep(green_type, system);
     } else {
       const mesh::Mesh<E> fundamental = symmetry::fundamental_part<G>(combined);
-      const auto bodies = symmetry::mesh_body_permutation<G>(combined);
-      const auto boxes = symmetry::mesh_box_permutation<G>(combined);
+      const auto [bodies, boxes] = symmetry::mesh_permutations<G>(combined);
       out.n_solved_nodes = fundamental.n_nodes();
       if (model.symmetry != SymmetryChoice::none) {
         const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies, SolveStrategy::frontal, boxes);

@@ -42,7 +42,6 @@
 #include <array>
 #include <cmath>
 #include <complex>
-#include <map>
 #include <memory>
 #include <mutex>
 #include <vector>

@@ -61,6 +61,16 @@ struct Operation {
 
 inline constexpr Operation identity{1, 1};
 
+/// The box face onto which g maps face f (x_min ↔ x_max when s_x = −1, y_min ↔ y_max when
+/// s_y = −1; the bottom onto itself).
+constexpr mesh::BoxFace mirror_box_face(const Operation& g, mesh::BoxFace f)
+{
+  using mesh::BoxFace;
+  if (g.sx < 0 && (f == BoxFace::x_min || f == BoxFace::x_max)) return f == BoxFace::x_min ? BoxFace::x_max : BoxFace::x_min;
+  if (g.sy < 0 && (f == BoxFace::y_min || f == BoxFace::y_max)) return f == BoxFace::y_min ? BoxFace::y_max : BoxFace::y_min;
+  return f;
+}
+
 namespace detail {
 
 template <class G>

@@ -82,14 +82,29 @@ int reflected_face(const std::array<int, E::n_nodes>& r, int f)
   return -1;
 }
 
-inline mesh::BoxFace mirrored_box_face(const Operation& g, mesh::BoxFace f)
-{
-  using mesh::BoxFace;
-  if (g.sx < 0 && (f == BoxFace::x_min || f == BoxFace::x_max)) return f == BoxFace::x_min ? BoxFace::x_max : BoxFace::x_min;
-  if (g.sy < 0 && (f == BoxFace::y_min || f == BoxFace::y_max)) return f == BoxFace::y_min ? BoxFace::y_max : BoxFace::y_min;
-  return f;
-}
+}  // namespace detail
 
+namespace detail {
+using LatticeKey = std::tuple<long long, long long, long long>;
+inline LatticeKey lattice_key(const Point3& p, double lattice)
+{
+  return {std::llround(p[0] / lattice), std::llround(p[1] / lattice), std::llround(p[2] / lattice)};
+}
+template <class E>
+double mesh_scale(const mesh::Mesh<E>& m)
+{
+  double scale = 0;
+  for (const auto& p : m.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
+  return std::max(scale, 1e-300);
+}
+template <class Points>
+Point3 centroid(const Points& x)
+{
+  Point3 c{0, 0, 0};
+  for (const auto& p : x)
+    for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(x.size());
+  return c;
+}
 }  // namespace detail
 
 /// Checks that `m` is a fundamental mesh of G: every node in the fundamental domain (x ≥ 0 if x = 0
@@ -98,9 +113,7 @@ inline mesh::BoxFace mirrored_box_face(const Operation& g, mesh::BoxFace f)
 template <SymmetryGroup G, class E>
 void check_fundamental_mesh(const mesh::Mesh<E>& m, const char* where)
 {
-  double scale = 0;
-  for (const auto& p : m.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-  const double tol = 1e-9 * scale;
+  const double tol = 1e-9 * detail::mesh_scale(m);
   for (const auto& f : m.boundary_faces) {
     const bool x = f.tag.kind == mesh::BoundaryKind::symmetry_x, y = f.tag.kind == mesh::BoundaryKind::symmetry_y;
     if (!x && !y) continue;
@@ -136,13 +149,9 @@ MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation
   if (boxes.n_bodies() > 0) check(boxes);
   MirroredMesh<G, E> out;
   auto& full = out.mesh;
-  double scale = 0;
-  for (const auto& p : m.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-  const double lattice = 1e-9 * std::max(scale, 1e-300);
-  std::map<std::tuple<long long, long long, long long>, int> index;
-  auto key = [&](const Point3& p) {
-    return std::make_tuple(std::llround(p[0] / lattice), std::llround(p[1] / lattice), std::llround(p[2] / lattice));
-  };
+  const double lattice = 1e-9 * detail::mesh_scale(m);
+  std::map<detail::LatticeKey, int> index;
+  auto key = [&](const Point3& p) { return detail::lattice_key(p, lattice); };
   out.stabiliser.assign(static_cast<std::size_t>(m.n_nodes()), 0);
   for (int g = 0; g < G::order; ++g) {
     const Operation op = G::elements[static_cast<std::size_t>(g)];
@@ -185,7 +194,7 @@ MirroredMesh<G, E> mirror_complete(const mesh::Mesh<E>& m, const BodyPermutation
       image.local_face = reversed ? detail::reflected_face<E>(r, f.local_face) : f.local_face;
       if (f.tag.kind != mesh::BoundaryKind::other)
         image.tag.body = map_id(g, f.tag.body, f.tag.kind == mesh::BoundaryKind::body);
-      if (f.tag.kind == mesh::BoundaryKind::box_face) image.tag.box_face = detail::mirrored_box_face(op, f.tag.box_face);
+      if (f.tag.kind == mesh::BoundaryKind::box_face) image.tag.box_face = mirror_box_face(op, f.tag.box_face);
       full.boundary_faces.push_back(image);
     }
   }
@@ -204,28 +213,6 @@ struct MirrorMatch {
   std::map<int, int> box_image;  ///< box id (box faces, free surface, seabed) → its image's
 };
 
-namespace detail {
-using LatticeKey = std::tuple<long long, long long, long long>;
-inline LatticeKey lattice_key(const Point3& p, double lattice)
-{
-  return {std::llround(p[0] / lattice), std::llround(p[1] / lattice), std::llround(p[2] / lattice)};
-}
-template <class E>
-double mesh_scale(const mesh::Mesh<E>& m)
-{
-  double scale = 0;
-  for (const auto& p : m.nodes) scale = std::max({scale, std::abs(p[0]), std::abs(p[1]), std::abs(p[2])});
-  return std::max(scale, 1e-300);
-}
-template <class Points>
-Point3 centroid(const Points& x)
-{
-  Point3 c{0, 0, 0};
-  for (const auto& p : x)
-    for (int k = 0; k < 3; ++k) c[k] += p[k] / static_cast<double>(x.size());
-  return c;
-}
-}  // namespace detail
 
 template <class E>
 MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
@@ -259,7 +246,7 @@ MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
     const auto it = faces.find(detail::lattice_key(op.apply(c), lattice));
     const bool has_id = info.kind != mesh::BoundaryKind::other;
     const bool found = it != faces.end() && it->second.kind == info.kind &&
-                       (info.kind != mesh::BoundaryKind::box_face || it->second.box_face == detail::mirrored_box_face(op, info.box_face));
+                       (info.kind != mesh::BoundaryKind::box_face || it->second.box_face == mirror_box_face(op, info.box_face));
     if (!found) {
       out.breaking_body = has_id ? info.id : -1;
       out.reason = "the " + std::string(mesh::to_string(info.kind)) + " face at (" + std::to_string(c[0]) + ", " +
@@ -298,53 +285,47 @@ MirrorMatch find_mirror(const mesh::Mesh<E>& m, int axis)
   return out;
 }
 
-namespace detail {
+/// The permutations of G on the body ids and on the box ids of a whole mesh symmetric under G
+/// (one find_mirror per mirror of G); ids 0 … max id, unused ids mapped onto themselves. Usually
+/// box b holds body b and the two are equal; a box around several bodies makes them differ.
+template <SymmetryGroup G>
+struct MeshPermutations {
+  BodyPermutation<G> bodies, boxes;
+};
+
 template <SymmetryGroup G, class E>
-BodyPermutation<G> mesh_permutation(const mesh::Mesh<E>& m, bool boxes, const char* function)
+MeshPermutations<G> mesh_permutations(const mesh::Mesh<E>& m)
 {
   int max_id = 0;
   for (const auto& f : m.boundary_faces) max_id = std::max(max_id, f.tag.body);
-  std::array<std::map<int, int>, 2> mirror;
+  std::array<MirrorMatch, 2> match;
   for (int axis = 0; axis < 2; ++axis) {
     if (!has_mirror<G>(axis)) continue;
-    const MirrorMatch match = find_mirror(m, axis);
-    CFEBI_REQUIRE(match.symmetric, function << ": the mesh is not symmetric about " << "xy"[axis] << " = 0: " << match.reason);
-    mirror[static_cast<std::size_t>(axis)] = boxes ? match.box_image : match.image;
+    match[static_cast<std::size_t>(axis)] = find_mirror(m, axis);
+    CFEBI_REQUIRE(match[static_cast<std::size_t>(axis)].symmetric,
+                  "mesh_permutations: the mesh is not symmetric about " << "xy"[axis] << " = 0: "
+                                                                        << match[static_cast<std::size_t>(axis)].reason);
   }
-  auto through = [&](int axis, int id) {
-    const auto& map = mirror[static_cast<std::size_t>(axis)];
-    const auto it = map.find(id);
-    return it == map.end() ? id : it->second;
-  };
-  BodyPermutation<G> p;
-  for (int g = 0; g < G::order; ++g) {
-    const Operation op = G::elements[static_cast<std::size_t>(g)];
-    for (int id = 0; id <= max_id; ++id) {
-      int image = id;
-      if (op.sx < 0) image = through(0, image);
-      if (op.sy < 0) image = through(1, image);
-      p.image[static_cast<std::size_t>(g)].push_back(image);
+  auto permutation = [&](bool boxes) {
+    auto through = [&](int axis, int id) {
+      const auto& map = boxes ? match[static_cast<std::size_t>(axis)].box_image : match[static_cast<std::size_t>(axis)].image;
+      const auto it = map.find(id);
+      return it == map.end() ? id : it->second;
+    };
+    BodyPermutation<G> p;
+    for (int g = 0; g < G::order; ++g) {
+      const Operation op = G::elements[static_cast<std::size_t>(g)];
+      for (int id = 0; id <= max_id; ++id) {
+        int image = id;
+        if (op.sx < 0) image = through(0, image);
+        if (op.sy < 0) image = through(1, image);
+        p.image[static_cast<std::size_t>(g)].push_back(image);
+      }
     }
-  }
-  check(p);
-  return p;
-}
-}  // namespace detail
-
-/// The body permutation of G on the body ids of a whole mesh symmetric under G (find_mirror of
-/// each mirror of G); ids 0 … max id, unused ids mapped onto themselves.
-template <SymmetryGroup G, class E>
-BodyPermutation<G> mesh_body_permutation(const mesh::Mesh<E>& m)
-{
-  return detail::mesh_permutation<G>(m, false, "mesh_body_permutation");
-}
-
-/// The same for the box ids (of box faces, free-surface and seabed faces). Usually box b holds
-/// body b and this is mesh_body_permutation; a box around several bodies makes them differ.
-template <SymmetryGroup G, class E>
-BodyPermutation<G> mesh_box_permutation(const mesh::Mesh<E>& m)
-{
-  return detail::mesh_permutation<G>(m, true, "mesh_box_permutation");
+    check(p);
+    return p;
+  };
+  return {permutation(false), permutation(true)};
 }
 
 /// The fundamental part of a whole mesh symmetric under G: the elements in x ≥ 0 (if x = 0 is a
