@@ -16,8 +16,9 @@ if(CFEBI_BUILD_TESTS)
   add_executable(cfebi-run-check tests/check_results.cpp)
   target_link_libraries(cfebi-run-check PRIVATE cfebi_dev nlohmann_json::nlohmann_json)
   # Sample cases: run, then check results.json (keys, shapes; hemisphere: A33, B33 vs Hulme;
-  # modes: generalised, combined modes and a coupling between two hemispheres).
-  foreach(sample IN ITEMS hemisphere truncated_cylinder modes)
+  # modes: generalised, combined modes and a coupling between two hemispheres; catamaran: the
+  # rigid catamaran of two hulls, examples/10-catamaran, one period).
+  foreach(sample IN ITEMS hemisphere truncated_cylinder modes catamaran)
     if(sample STREQUAL "modes")
       set(case_file ${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/two_bodies_modes.json)
     else()

@@ -37,9 +37,15 @@ struct BoxSpec {
 
 struct BodySpec {
   std::string where;  ///< "bodies[i]"
-  std::string shape;  ///< hemisphere, vertical_cylinder, bottom_cylinder, barge, horizontal_cylinder, or "mesh"
+  /// hemisphere, vertical_cylinder, bottom_cylinder, barge, horizontal_cylinder,
+  /// semisubmersible_hull, or "mesh"
+  std::string shape;
   std::string mesh_path;  ///< for shape "mesh": the gmsh file (relative paths: to the case file's folder)
   double radius = 0, draft = 0, length = 0, beam = 0;
+  /// semisubmersible_hull: length, beam are the pontoon's; its columns (mesh/semisubmersible.hpp)
+  double pontoon_height = 0, column_radius = 0, axial_cell_ratio = 1;
+  std::vector<double> column_positions;
+  bool square_columns = false;
   double x = 0, y = 0, yaw_deg = 0;
   std::optional<BoxSpec> box;
   std::optional<std::array<double, 3>> ref_point;
@@ -238,10 +244,52 @@ inline detail::Extent body_extent(const BodySpec& b, double water_depth)
   if (b.shape == "hemisphere") return {b.radius, b.radius, b.radius};
   if (b.shape == "vertical_cylinder") return {b.radius, b.radius, b.draft};
   if (b.shape == "bottom_cylinder") return {b.radius, b.radius, water_depth};
-  if (b.shape == "barge") return {c * b.length / 2 + s * b.beam / 2, s * b.length / 2 + c * b.beam / 2, b.draft};
+  if (b.shape == "barge" || b.shape == "semisubmersible_hull")
+    return {c * b.length / 2 + s * b.beam / 2, s * b.length / 2 + c * b.beam / 2, b.draft};
   // horizontal_cylinder: axis along x at yaw 0
   return {c * b.length / 2 + s * b.radius, s * b.length / 2 + c * b.radius, b.radius};
 }
+
+namespace detail {
+
+/// The columns of a semisubmersible_hull (length, beam, draft, pontoon_height and column_radius
+/// already read): what mesh::semisubmersible_hull needs, each problem named by its key.
+inline void read_hull(Reader& r, BodySpec& b)
+{
+  if (!r.has("column_positions")) Reader::fail(r.key("column_positions"), "missing (shape \"semisubmersible_hull\" needs it)");
+  b.column_positions = r.list("column_positions");
+  if (b.column_positions.empty()) Reader::fail(r.key("column_positions"), "is empty (a hull needs at least one column)");
+  if (r.has("column_shape")) {
+    const std::string shape = r.string("column_shape");
+    if (shape != "circular" && shape != "square")
+      Reader::fail(r.key("column_shape"), "unknown column shape " + quote(shape) + " (circular, square)");
+    b.square_columns = shape == "square";
+  }
+  if (r.has("axial_cell_ratio")) {
+    b.axial_cell_ratio = r.number("axial_cell_ratio");
+    if (!(b.axial_cell_ratio >= 1)) Reader::fail(r.key("axial_cell_ratio"), "must be at least 1 (got " + num(b.axial_cell_ratio) + ")");
+  }
+  const double s = 0.5 * b.beam;
+  if (!(b.draft > b.pontoon_height))
+    Reader::fail(r.key("draft"), num(b.draft) + " must exceed pontoon_height " + num(b.pontoon_height) +
+                                     " (the columns stand on the pontoon and pierce the surface)");
+  if (b.square_columns ? !(b.column_radius <= s) : !(b.column_radius < s))
+    Reader::fail(r.key("column_radius"), num(b.column_radius) + " must be " + (b.square_columns ? "at most" : "less than") +
+                                             " half the beam " + num(s) + " (a column stands on the pontoon)");
+  std::vector<double> p = b.column_positions;
+  std::sort(p.begin(), p.end());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (!(std::abs(p[i]) <= 0.5 * b.length - s + 1e-12 * b.length))
+      Reader::fail(r.key("column_positions"), "the column at " + num(p[i]) + " with its cell (beam/2 = " + num(s) +
+                                                  " either side) does not lie on the pontoon: |position| <= " +
+                                                  num(0.5 * b.length - s));
+    if (i > 0 && !(p[i] - p[i - 1] >= b.beam - 1e-12 * b.length))
+      Reader::fail(r.key("column_positions"), "columns at " + num(p[i - 1]) + " and " + num(p[i]) +
+                                                  " are closer than the beam " + num(b.beam));
+  }
+}
+
+}  // namespace detail
 
 /// Parses and checks the case file's text; `name` is used in messages.
 inline Case parse_case(const std::string& text)
@@ -353,9 +401,11 @@ inline Case parse_case(const std::string& text)
       else if (b.shape == "bottom_cylinder") required = {"radius"};
       else if (b.shape == "barge") required = {"length", "beam", "draft"};
       else if (b.shape == "horizontal_cylinder") required = {"radius", "length"};
+      else if (b.shape == "semisubmersible_hull") required = {"length", "beam", "draft", "pontoon_height", "column_radius"};
       else
         Reader::fail(r.key("shape"), "unknown shape " + quote(b.shape) +
-                                         " (hemisphere, vertical_cylinder, bottom_cylinder, barge, horizontal_cylinder)");
+                                         " (hemisphere, vertical_cylinder, bottom_cylinder, barge, horizontal_cylinder, "
+                                         "semisubmersible_hull)");
       for (const auto& p : required) {
         if (!r.has(p)) Reader::fail(r.key(p), "missing (shape " + quote(b.shape) + " needs it)");
         const double v = r.positive(p);
@@ -363,21 +413,27 @@ inline Case parse_case(const std::string& text)
         if (p == "draft") b.draft = v;
         if (p == "length") b.length = v;
         if (p == "beam") b.beam = v;
+        if (p == "pontoon_height") b.pontoon_height = v;
+        if (p == "column_radius") b.column_radius = v;
       }
-      for (const char* p : {"radius", "draft", "length", "beam"})
+      for (const char* p : {"radius", "draft", "length", "beam", "pontoon_height", "column_radius"})
         if (r.has(p) && std::find(required.begin(), required.end(), p) == required.end())
           Reader::fail(r.key(p), std::string("not a parameter of shape ") + quote(b.shape));
+      const bool hull = b.shape == "semisubmersible_hull";
+      for (const char* p : {"column_positions", "column_shape", "axial_cell_ratio"})
+        if (r.has(p) && !hull) Reader::fail(r.key(p), std::string("not a parameter of shape ") + quote(b.shape));
+      if (hull) read_hull(r, b);
       if (r.has("center")) {
         const auto xy = r.vector<2>("center");
         b.x = xy[0];
         b.y = xy[1];
       }
       if (r.has("yaw_deg")) b.yaw_deg = r.number("yaw_deg");
-      if (b.shape == "horizontal_cylinder") {
+      if (b.shape == "horizontal_cylinder" || b.shape == "semisubmersible_hull") {
         const double q = b.yaw_deg / 90.0;
         if (std::abs(q - std::round(q)) > 1e-9)
-          Reader::fail(r.key("yaw_deg"), "a horizontal cylinder's yaw must be a multiple of 90 (got " +
-                                             num(b.yaw_deg) + ")");
+          Reader::fail(r.key("yaw_deg"), std::string(b.shape == "horizontal_cylinder" ? "a horizontal cylinder" : "a semisubmersible hull") +
+                                             "'s yaw must be a multiple of 90 (got " + num(b.yaw_deg) + ")");
       }
       if (r.has("box")) {
         Reader br(r.raw("box"), r.key("box"));
@@ -523,7 +579,7 @@ inline Case parse_case(const std::string& text)
       Reader::fail(b.where + ".shape", "a bottom_cylinder needs a finite \"depth\" (the water is infinitely deep)");
     const auto e = body_extent(b, c.depth);
     if (b.shape != "bottom_cylinder" && !(e.draft < c.depth)) {
-      const std::string what = b.shape == "vertical_cylinder" || b.shape == "barge" ? "draft" : "radius";
+      const std::string what = b.shape == "vertical_cylinder" || b.shape == "barge" || b.shape == "semisubmersible_hull" ? "draft" : "radius";
       Reader::fail(b.where + "." + what, num(e.draft) + " reaches the seabed at depth " + num(c.depth) +
                                              ": the body must float in the water (use bottom_cylinder for a column on the seabed)");
     }

@@ -34,6 +34,7 @@
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/io/gmsh.hpp>
 #include <cfebi/mesh/quality.hpp>
+#include <cfebi/mesh/semisubmersible.hpp>
 #include <cfebi/mesh/shapes.hpp>
 
 #include <nlohmann/json.hpp>
@@ -229,6 +230,18 @@ mesh::BodyMesh<E> generate(const BodySpec& b, const BodyBox& box, const Case& c,
   }
   if (b.shape == "bottom_cylinder") return mesh::bottom_mounted_cylinder<E>(b.radius, o);
   if (b.shape == "barge") return mesh::barge<E>(b.length, b.beam, b.draft, o);
+  if (b.shape == "semisubmersible_hull") {
+    mesh::SemisubmersibleHull h;
+    h.pontoon_length = b.length;
+    h.pontoon_beam = b.beam;
+    h.pontoon_height = b.pontoon_height;
+    h.draft = b.draft;
+    h.column_radius = b.column_radius;
+    h.column_positions = b.column_positions;
+    h.column_shape = b.square_columns ? mesh::ColumnShape::square : mesh::ColumnShape::circular;
+    h.axial_cell_ratio = b.axial_cell_ratio;
+    return mesh::semisubmersible_hull<E>(h, o);
+  }
   // the generator's axis is along y at yaw 0, the case file's along x
   o.placement.yaw = (b.yaw_deg + 90.0) * pi / 180.0;
   return mesh::horizontal_cylinder<E>(b.radius, b.length, o);
@@ -332,7 +345,8 @@ BodyPlan mesh_body(const BodySpec& b, const BodyBox& box, const Case& c, double 
           }
           return body;
         },
-        b.shape != "barge", hydro::mesh_level_rule(c.mesh_level), lambda_min);
+        b.shape != "barge" && !(b.shape == "semisubmersible_hull" && b.square_columns), hydro::mesh_level_rule(c.mesh_level),
+        lambda_min);
   } catch (const cfebi::invalid_argument& e) {
     const std::string what = e.what();
     const auto at = what.find("elements of at most");
@@ -364,7 +378,7 @@ Eigen::MatrixXd square(const std::vector<double>& v, int n)
 /// The length along the body's own x axis of a generalised mode's beam (docs/case-file.md).
 double beam_length(const BodySpec& b, const BodyPlan& p)
 {
-  if (b.shape == "barge" || b.shape == "horizontal_cylinder") return b.length;
+  if (b.shape == "barge" || b.shape == "horizontal_cylinder" || b.shape == "semisubmersible_hull") return b.length;
   if (b.shape != "mesh") return 2 * b.radius;
   double lo = 1e300, hi = -1e300;
   for (const auto& f : p.mesh.mesh.boundary_faces)

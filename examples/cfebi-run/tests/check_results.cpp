@@ -11,6 +11,10 @@
 //                 [--energy TOL]       B33, B11 from |X3|², |X1|² at heading 0 (body of revolution)
 //                 [--pressures pressures.csv TOL]  −Σ weight p n over each body's points reproduces the
 //                                      translational X (diffraction rows) and ω²A + iωB (radiation rows)
+//                 [--rigid-heave MODE NORM MASS C33 TOL]  MODE a combined mode Σ c_i (mode i) of a
+//                                      rigid structure whose heave is decoupled, NORM = Σ c_i²: its
+//                                      motion Σ c_i ξ_i (docs/case-file.md) / NORM equals
+//                                      X/(−ω²(MASS + A) − iωB + C33) from its own A, B, X, to TOL
 //                 [--field field.csv TOL]  every frequency, problem and point present; deep water: the
 //                                      heave damping from the far-field elevation, B33 = 2ρg³|c|²/ω⁵
 //                                      with η3 = c H0⁽¹⁾(kR) at the points on z = 0 with kR ≥ 10,
@@ -207,6 +211,27 @@ int main(int argc, char** argv)
       std::snprintf(line, sizeof line, "mode %zu = %g (mode %zu) + %g (mode %zu): largest difference %.2e of the largest entry",
                     m, ca, p, cb, q, worst);
       check(worst < 1e-9, line);
+    } else if (a == "--rigid-heave" && i + 5 < argc) {
+      // the equations of motion of the hulls joined by a stiff coupling against those of the rigid
+      // structure in its own heave mode (examples/cases/make_catamaran.py): hull motions ξ = T q,
+      // so the combined mode's Tᵀξ = (TᵀT) q, TᵀT = NORM for a mode decoupled from the others
+      const std::size_t m = std::stoul(argv[i + 1]);
+      const double norm = std::atof(argv[i + 2]), mass = std::atof(argv[i + 3]), c33 = std::atof(argv[i + 4]),
+                   tol = std::atof(argv[i + 5]);
+      i += 5;
+      for (std::size_t f = 0; f < nf; ++f)
+        for (std::size_t h = 0; h < nh; ++h) {
+          const double w = r["omega"][f].get<double>();
+          const double a33 = r["added_mass"][f][m][m].get<double>(), b33 = r["damping"][f][m][m].get<double>();
+          const std::complex<double> z(-w * w * (mass + a33) + c33, -w * b33);
+          const std::complex<double> rao = x("excitation_re", "excitation_im", f, h, m) / z;
+          const std::complex<double> q = x("motions_re", "motions_im", f, h, m) / norm;
+          const double err = std::abs(q - rao) / std::abs(rao);
+          char line[220];
+          std::snprintf(line, sizeof line, "frequency %zu, heading %zu: mode %zu's motion %.6g against its own equation of motion %.6g, "
+                        "relative difference %.2e (limit %.1e)", f, h, m, std::abs(q), std::abs(rao), err, tol);
+          check(std::isfinite(err) && err <= tol, line);
+        }
     } else if (a == "--symmetric" && i + 1 < argc) {
       const double tol = std::atof(argv[++i]);
       for (const char* k : {"added_mass", "damping"})

@@ -26,6 +26,15 @@ if(SAMPLE STREQUAL "hemisphere")
            --hemisphere 1.0 0.01 1.0 0.4284 0.2484 0.5740 0.3535
            --symmetric 1e-3 --haskind 0.01 --axisymmetric 1e-3 --energy 0.01
            --pressures ${OUT}/pressures.csv 1e-10)
+elseif(SAMPLE STREQUAL "catamaran")
+  # the catamaran of examples/10-catamaran (its level 1, T = 3 s, beam seas: A33 = 427.64 kg,
+  # |ξ3| = 0.7215 there): the combined heave (mode 14) is the hulls' heaves; the hulls joined by
+  # the stiff coupling move as the rigid structure (its heave q = half the combined mode's
+  # motion, heave0 + heave1), whose heave is decoupled: mass 2ρV and
+  # C33 = 2ρgA_w of the closed forms (V = 0.113764 m³ per hull: pontoon 0.1017, columns
+  # 4π(0.08)²·0.15; A_w = 4π(0.08)² m², mesh errors 1e-6)
+  set(args --frequencies 1 --headings 1 --bodies 2 --modes 18 --symmetric 1e-6 --haskind 0.01
+           --combination 14 2 8 1 1 --rigid-heave 14 2 227.5274 1577.934 1e-4)
 elseif(SAMPLE STREQUAL "modes")
   # two hemispheres, a bending mode (order 2) of body 0, the split mode body0:sway - body1:sway
   # (mode 13), a spring between the bodies' sways
