@@ -239,3 +239,52 @@ TEST_CASE("Two hemispheres far apart: a body's own added mass and damping approa
   CHECK(plain[2] < 0.3 * plain[0]);
   for (double v : scaled) CHECK(std::abs(v - scaled[0]) < 0.15 * scaled[0]);
 }
+
+TEST_CASE("The sweep over frequencies gives the same bits on 1, 2 and 3 threads, and a failing frequency is "
+          "reported from any thread",
+          "[coupled][hydro][threads]")
+{
+  // A coarse floating hemisphere in finite depth (the frontal condensation shared by the
+  // threads, the finite-depth tables built per frequency), three frequencies, two headings,
+  // pressures and two field points: every number must be identical, not merely close.
+  hydro::Study<Hex20> s;
+  s.water = {1.0, 1.0, 3.0};
+  mesh::ShapeOptions o;
+  o.level = 1;
+  o.water_depth = 3.0;
+  s.bodies.push_back({});
+  s.bodies[0].mesh = mesh::hemisphere<Hex20>(1.0, o);
+  for (double k : {0.4, 0.8, 1.2}) s.frequencies.push_back(hydro::Frequency::from_wavenumber(k, s.water));
+  s.headings = {0.0, 0.5};
+  s.pressures = true;
+  s.field_points = {{4.0, 0.5, 0.0}, {-3.0, 2.0, -0.5}};
+  const hydro::StudyModel<Hex20> model = hydro::prepare_study(s);
+  auto solve = [&](int threads) {
+    s.threads = threads;
+    return hydro::solve_study(s, model);
+  };
+  const hydro::StudyResult one = solve(1);
+  for (int threads : {2, 3}) {
+    const hydro::StudyResult many = solve(threads);
+    INFO(threads << " threads");
+    REQUIRE(many.results.size() == one.results.size());
+    for (std::size_t f = 0; f < one.results.size(); ++f) {
+      CHECK(many.results[f].added_mass == one.results[f].added_mass);
+      CHECK(many.results[f].damping == one.results[f].damping);
+      CHECK(many.results[f].excitation == one.results[f].excitation);
+      CHECK(many.results[f].excitation_haskind == one.results[f].excitation_haskind);
+      CHECK(many.motions[f] == one.motions[f]);
+      CHECK(many.pressures[f].radiation == one.pressures[f].radiation);
+      CHECK(many.pressures[f].diffraction == one.pressures[f].diffraction);
+      CHECK(many.field[f].potential == one.field[f].potential);
+    }
+  }
+  // a frequency that cannot be solved (a field point above the free surface) fails the sweep with its
+  // message, whichever thread meets it
+  s.field_points = {{4.0, 0.5, 0.5}};
+  s.threads = 2;
+  CHECK_THROWS(hydro::solve_study(s, model));
+  s.threads = -1;
+  s.field_points.clear();
+  CHECK_THROWS_WITH(hydro::solve_study(s, model), Catch::Contains("threads = -1 must be 0 (one per core) or positive"));
+}

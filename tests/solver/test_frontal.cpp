@@ -11,6 +11,8 @@
 
 #include <complex>
 #include <string>
+#include <thread>
+#include <vector>
 
 using cfebi::solver::FrontalOptions;
 using cfebi::solver::FrontalSolver;
@@ -218,6 +220,49 @@ TEMPLATE_TEST_CASE("out-of-core factors give results identical to in-core", "[so
     CHECK(out_of_core.solve_rhs(b) == in_core.solve_rhs(b));
     const double be = cfebi::test::backward_error(s.dense_matrix(), in_core.solve_rhs(b), b);
     CHECK(be <= cfebi::test::backward_tolerance<TestType>());
+  }
+}
+
+TEST_CASE("after factorize the substitutions are const on caller-owned workspaces and run concurrently, in and "
+          "out of core",
+          "[solver][property][threads]")
+{
+  // Retained variables make the substitutions the caller's: condense_rhs(rhs, workspace),
+  // the condensed system solved densely, back_substitute(workspace, x). Four right-hand sides
+  // on four threads against the same calls one after the other: the same bits.
+  const auto s = cfebi::test::random_system<double>(cfebi::test::grid_topology(9, 9, 6), SystemKind::spd, 1, 17);
+  std::vector<int> retained;
+  for (int v = 0; v < s.topology.n_variables(); v += 7) retained.push_back(v);
+  for (bool out_of_core : {false, true}) {
+    FrontalOptions o;
+    FrontalSolver<double> probe(s.topology, o);
+    probe.set_retained(retained);
+    if (out_of_core) o.memory_cap = probe.required_memory();
+    FrontalSolver<double> solver(s.topology, o);
+    solver.set_retained(retained);
+    const auto c = solver.factorize(s.fill(), s.n_rhs);
+    CHECK(solver.statistics().out_of_core == out_of_core);
+    const Eigen::PartialPivLU<Matrix<double>> lu(c.matrix);
+    const FrontalSolver<double>& shared = solver;
+    auto solve = [&](const Matrix<double>& rhs) {
+      Matrix<double> workspace;
+      const Matrix<double> y = shared.condense_rhs(rhs, workspace);
+      return shared.back_substitute(workspace, Matrix<double>(lu.solve(y)));
+    };
+    std::vector<Matrix<double>> rhs, serial, parallel(4);
+    for (int k = 0; k < 4; ++k) {
+      rhs.push_back(s.dense_rhs() * (1.0 + k) + Matrix<double>::Constant(s.dense_rhs().rows(), s.dense_rhs().cols(), k));
+      serial.push_back(solve(rhs.back()));
+    }
+    {
+      std::vector<std::jthread> pool;
+      for (std::size_t k = 0; k < 4; ++k) pool.emplace_back([&, k] { parallel[k] = solve(rhs[k]); });
+    }
+    for (std::size_t k = 0; k < 4; ++k) {
+      INFO("right-hand side " << k << (out_of_core ? ", out of core" : ", in core"));
+      CHECK(parallel[k] == serial[k]);
+      CHECK(cfebi::test::backward_error(s.dense_matrix(), serial[k], rhs[k]) <= cfebi::test::backward_tolerance<double>());
+    }
   }
 }
 

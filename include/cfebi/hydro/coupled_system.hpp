@@ -56,7 +56,6 @@
 #include <complex>
 #include <concepts>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 namespace cfebi::hydro {
@@ -202,11 +201,11 @@ class FrontalCondensation {
     split.rightCols(r) = loads.imag();
     for (Eigen::Index node = 0; node < loads.rows(); ++node)
       if (is_dirichlet_[static_cast<std::size_t>(node)]) split.row(node).setZero();
-    // The solver's forward and back substitutions share its stored right-hand sides: one
-    // solve at a time per geometry (the Green's-function integrals run in parallel).
-    const std::lock_guard lock(mutex_);
+    // the substitutions are const on the shared factors, with this call's own workspace: one
+    // condensation serves concurrent frequencies
     t = Clock::now();
-    const Eigen::MatrixXd y = solver_->condense_rhs(split);
+    Eigen::MatrixXd workspace;
+    const Eigen::MatrixXd y = solver_->condense_rhs(split, workspace);
     Eigen::MatrixXcd b(y.rows(), r);
     b.real() = y.leftCols(r);
     b.imag() = y.rightCols(r);
@@ -219,14 +218,13 @@ class FrontalCondensation {
     CFEBI_NUMERIC_CHECK(x.allFinite(), "the dense coupled system on S_F ∪ S_J (" << a.rows()
                                                                                << " unknowns) is singular at nu = " << nu);
     t = Clock::now();
-    Eigen::MatrixXcd phi = solver_->back_substitute(x);
+    Eigen::MatrixXcd phi = solver_->back_substitute(workspace, x);
     p.back = since(t);
     return phi;
   }
 
  private:
   std::unique_ptr<solver::FrontalSolver<double>> solver_;
-  mutable std::mutex mutex_;
   Eigen::MatrixXd retained_;                 // condensed K_s on variables_
   std::vector<int> variables_;               // mesh nodes of the retained block
   std::vector<int> surface_position_;        // S_J surface node → position in the block

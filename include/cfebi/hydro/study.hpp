@@ -47,13 +47,17 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
+#include <exception>
 #include <functional>
+#include <mutex>
 #include <optional>
 #include <string>
 #include <string_view>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -121,6 +125,9 @@ struct Study {
   SymmetryChoice symmetry = SymmetryChoice::automatic;
   bool pressures = false;                  ///< also the body pressures of every frequency
   std::vector<mesh::Point3> field_points;  ///< also the wave field there (hydro::FluidField)
+  /// Threads of the sweep over frequencies (0: std::thread::hardware_concurrency()). Each thread
+  /// solves whole frequencies on the shared, read-only setup; results do not depend on it.
+  int threads = 0;
 };
 
 struct StudyTiming {
@@ -349,8 +356,21 @@ StudyModel<E> prepare_study(const Study<E>& s)
   return out;
 }
 
+namespace detail {
+
+/// Study::threads as a count: 0 means one per hardware thread.
+inline std::size_t sweep_threads(int threads)
+{
+  CFEBI_REQUIRE(threads >= 0, "threads = " << threads << " must be 0 (one per core) or positive");
+  if (threads > 0) return static_cast<std::size_t>(threads);
+  return std::max(1u, std::thread::hardware_concurrency());
+}
+
+}  // namespace detail
+
 /// Solves the study (see the file comment). `progress`, when given, is called after each
-/// frequency with its index and wall time.
+/// frequency with its index and wall time, one call at a time (from the sweep's threads, in the
+/// order the frequencies finish).
 template <class E>
 StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std::function<void(int, double)>& progress = {})
 {
@@ -370,19 +390,49 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
     out.n_jump_nodes = system.surface().n_potential();
     out.timing.setup_s = since(t0);
     const auto t_sweep = Clock::now();
-    for (std::size_t i = 0; i < s.frequencies.size(); ++i) {
-      const auto t = Clock::now();
-      const Frequency& f = s.frequencies[i];
-      const Green g = make_green<Green>(f);
-      out.results.push_back(solve_frequency(system, g, f, s.headings, modes));
-      const FrequencyResult& r = out.results.back();
-      out.motions.push_back(solve_motions(mm, r));
-      if (s.pressures) out.pressures.push_back(body_pressures(system.mesh(), r));
-      if (!s.field_points.empty())
-        out.field.push_back(FluidField<E>(system.mesh(), system.surface()).evaluate(r, g, s.field_points));
-      out.timing.frequency_s.push_back(since(t));
-      if (progress) progress(static_cast<int>(i), out.timing.frequency_s.back());
+    const std::size_t nf = s.frequencies.size();
+    out.results.resize(nf);
+    out.motions.resize(nf);
+    if (s.pressures) out.pressures.resize(nf);
+    if (!s.field_points.empty()) out.field.resize(nf);
+    out.timing.frequency_s.assign(nf, 0.0);
+    // Frequencies are independent: each worker takes the next one and writes only its slots; the
+    // progress callback is serialised; the first exception stops the others after their current
+    // frequency and is rethrown here.
+    std::atomic<std::size_t> next{0};
+    std::atomic<bool> stop{false};
+    std::mutex report;
+    std::exception_ptr failure;
+    auto work = [&] {
+      for (std::size_t i; !stop.load() && (i = next.fetch_add(1)) < nf;) {
+        try {
+          const auto t = Clock::now();
+          const Frequency& f = s.frequencies[i];
+          const Green g = make_green<Green>(f);
+          out.results[i] = solve_frequency(system, g, f, s.headings, modes);
+          const FrequencyResult& r = out.results[i];
+          out.motions[i] = solve_motions(mm, r);
+          if (s.pressures) out.pressures[i] = body_pressures(system.mesh(), r);
+          if (!s.field_points.empty())
+            out.field[i] = FluidField<E>(system.mesh(), system.surface()).evaluate(r, g, s.field_points);
+          out.timing.frequency_s[i] = since(t);
+          const std::lock_guard lock(report);
+          if (progress) progress(static_cast<int>(i), out.timing.frequency_s[i]);
+        } catch (...) {
+          const std::lock_guard lock(report);
+          if (!failure) failure = std::current_exception();
+          stop = true;
+        }
+      }
+    };
+    const std::size_t n_threads = std::min<std::size_t>(nf, detail::sweep_threads(s.threads));
+    if (n_threads <= 1) {
+      work();
+    } else {
+      std::vector<std::jthread> pool;
+      for (std::size_t k = 0; k < n_threads; ++k) pool.emplace_back(work);
     }
+    if (failure) std::rethrow_exception(failure);
     out.timing.sweep_s = since(t_sweep);
   };
   // -- the system: reduced by the planes used, or the whole (mirror-completed) problem

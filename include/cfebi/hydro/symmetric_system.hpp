@@ -43,7 +43,6 @@
 #include <cmath>
 #include <complex>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 namespace cfebi::hydro {

@@ -27,6 +27,9 @@
 /// them (plus any pivot still delayed) and `factorize` returns their Schur complement and
 /// condensed right-hand sides (Condensation). The caller may add a dense block (e.g. the
 /// boundary-integral matrix), solve in another scalar type, and call back_substitute().
+/// After factorize() the factors are read only: condense_rhs(rhs, workspace) and
+/// back_substitute(workspace, x) are const and may run concurrently, each caller with its own
+/// workspace (out of core, each pass reads the scratch file through a stream of its own).
 ///
 /// Memory: the front (≤ max_front² scalars) plus the eliminated blocks. With
 /// FrontalOptions::memory_cap > 0 the blocks go to a binary scratch file; the cap must hold
@@ -273,6 +276,7 @@ public:
       }
     }
     stats_.rms_front = std::sqrt(sum_square_front / topology_.n_elements());
+    store_.flush();
     stats_.bytes_stored = store_.bytes();
     stats_.n_blocks = store_.size();
     stats_.n_remaining = n_;
@@ -304,15 +308,7 @@ public:
 
   /// The full solution (n_variables × n_rhs) from the solution on the condensation's
   /// col_variables (in that order), using the right-hand sides eliminated last.
-  MatrixType back_substitute(const MatrixType& remaining_solution)
-  {
-    require_factorized();
-    CFEBI_REQUIRE(remaining_solution.rows() == static_cast<Eigen::Index>(remaining_cols_.size()) &&
-                      remaining_solution.cols() == y_.cols(),
-                  "remaining solution is " << remaining_solution.rows() << "×" << remaining_solution.cols()
-                                           << ", expected " << remaining_cols_.size() << "×" << y_.cols());
-    return back_substitute_with(y_, remaining_solution);
-  }
+  MatrixType back_substitute(const MatrixType& remaining_solution) { return back_substitute(y_, remaining_solution); }
 
   /// Back substitution with a complex remaining solution after a real factorisation (the
   /// real → complex hand-over). The real right-hand sides eliminated last are either n_rhs
@@ -320,18 +316,62 @@ public:
   Matrix<std::complex<Real>> back_substitute(const Matrix<std::complex<Real>>& remaining_solution)
     requires cfebi::Real<Scalar>
   {
+    return back_substitute(y_, remaining_solution);
+  }
+
+  /// New right-hand sides (assembled, n_variables × r) through the stored factors: forward
+  /// elimination; returns the condensed right-hand sides on the condensation's row_variables.
+  /// Use it to reuse a factorisation (e.g. a condensation of frequency-independent elements).
+  MatrixType condense_rhs(const MatrixType& rhs) { return condense_rhs(rhs, y_); }
+
+  // -- The same substitutions as const operations on a caller-owned workspace: the eliminated
+  // right-hand sides live in `workspace` (n_variables × r, written by condense_rhs, read by
+  // back_substitute), so that threads may share one factorisation, each with its workspace.
+
+  /// Forward elimination of `rhs` (n_variables × r) into `workspace`; returns the condensed
+  /// right-hand sides on the condensation's row_variables.
+  MatrixType condense_rhs(const MatrixType& rhs, MatrixType& workspace) const
+  {
+    require_factorized();
+    CFEBI_REQUIRE(rhs.rows() == topology_.n_variables(),
+                  "right-hand side has " << rhs.rows() << " rows for " << topology_.n_variables() << " variables");
+    workspace = rhs;
+    detail::PivotBlock<Scalar> buffer;
+    std::ifstream in = store_.reader();
+    for (int i = 0; i < store_.size(); ++i) detail::forward(store_.get(i, buffer, in), workspace);
+    return detail::gather(workspace, remaining_rows_);
+  }
+
+  /// The full solution from the solution on the col_variables and the `workspace` of
+  /// condense_rhs (or of factorize: the right-hand sides eliminated with the factors).
+  MatrixType back_substitute(const MatrixType& workspace, const MatrixType& remaining_solution) const
+  {
+    require_factorized();
+    CFEBI_REQUIRE(remaining_solution.rows() == static_cast<Eigen::Index>(remaining_cols_.size()) &&
+                      remaining_solution.cols() == workspace.cols(),
+                  "remaining solution is " << remaining_solution.rows() << "×" << remaining_solution.cols()
+                                           << ", expected " << remaining_cols_.size() << "×" << workspace.cols());
+    return back_substitute_with(workspace, remaining_solution);
+  }
+
+  /// The real → complex hand-over of back_substitute(remaining) with a caller's workspace of
+  /// n_rhs or 2·n_rhs [Re | Im] real columns.
+  Matrix<std::complex<Real>> back_substitute(const MatrixType& workspace,
+                                             const Matrix<std::complex<Real>>& remaining_solution) const
+    requires cfebi::Real<Scalar>
+  {
     require_factorized();
     const Eigen::Index r = remaining_solution.cols();
     CFEBI_REQUIRE(remaining_solution.rows() == static_cast<Eigen::Index>(remaining_cols_.size()) &&
-                      (y_.cols() == r || y_.cols() == 2 * r),
+                      (workspace.cols() == r || workspace.cols() == 2 * r),
                   "complex remaining solution is " << remaining_solution.rows() << "×" << r << ", expected "
-                                                   << remaining_cols_.size() << "×" << y_.cols() << " or ×"
-                                                   << y_.cols() / 2);
-    MatrixType y(y_.rows(), 2 * r);
-    if (y_.cols() == 2 * r) {
-      y = y_;
+                                                   << remaining_cols_.size() << "×" << workspace.cols() << " or ×"
+                                                   << workspace.cols() / 2);
+    MatrixType y(workspace.rows(), 2 * r);
+    if (workspace.cols() == 2 * r) {
+      y = workspace;
     } else {
-      y.leftCols(r) = y_;
+      y.leftCols(r) = workspace;
       y.rightCols(r).setZero();
     }
     MatrixType xr(remaining_solution.rows(), 2 * r);
@@ -342,20 +382,6 @@ public:
     out.real() = x.leftCols(r);
     out.imag() = x.rightCols(r);
     return out;
-  }
-
-  /// New right-hand sides (assembled, n_variables × r) through the stored factors: forward
-  /// elimination; returns the condensed right-hand sides on the condensation's row_variables.
-  /// Use it to reuse a factorisation (e.g. a condensation of frequency-independent elements).
-  MatrixType condense_rhs(const MatrixType& rhs)
-  {
-    require_factorized();
-    CFEBI_REQUIRE(rhs.rows() == topology_.n_variables(),
-                  "right-hand side has " << rhs.rows() << " rows for " << topology_.n_variables() << " variables");
-    y_ = rhs;
-    detail::PivotBlock<Scalar> buffer;
-    for (int i = 0; i < store_.size(); ++i) detail::forward(store_.get(i, buffer), y_);
-    return detail::gather(y_, remaining_rows_);
   }
 
   /// Solves with new assembled right-hand sides (no retained variables).
@@ -839,12 +865,13 @@ private:
     }
   }
 
-  MatrixType back_substitute_with(const MatrixType& y, const MatrixType& remaining_solution)
+  MatrixType back_substitute_with(const MatrixType& y, const MatrixType& remaining_solution) const
   {
     MatrixType x = MatrixType::Zero(topology_.n_variables(), y.cols());
     detail::scatter(x, remaining_cols_, remaining_solution);
     detail::PivotBlock<Scalar> buffer;
-    for (int i = store_.size() - 1; i >= 0; --i) detail::backward(store_.get(i, buffer), y, x);
+    std::ifstream in = store_.reader();
+    for (int i = store_.size() - 1; i >= 0; --i) detail::backward(store_.get(i, buffer, in), y, x);
     return x;
   }
 

@@ -182,43 +182,75 @@ public:
   {
     if (!out_of_core()) return blocks_[static_cast<std::size_t>(i)];
     file_.flush();
-    file_.seekg(offsets_[static_cast<std::size_t>(i)]);
+    return read_block(file_, i, buffer);
+  }
+
+  /// Makes every pushed block readable through reader() (after the last push).
+  void flush()
+  {
+    if (file_.is_open()) file_.flush();
+    CFEBI_NUMERIC_CHECK(!file_.is_open() || file_.good(), "writing the factors to " << path_ << " failed (disk full?)");
+  }
+
+  /// A reader of the stored blocks for one pass through them (get(i, buffer, reader)): in
+  /// core nothing, out of core a stream of its own on the scratch file, so that passes may run
+  /// concurrently once the factorisation is complete.
+  std::ifstream reader() const
+  {
+    std::ifstream in;
+    if (out_of_core()) {
+      in.open(path_, std::ios::binary);
+      CFEBI_REQUIRE(in.is_open(), "cannot reopen the scratch file " << path_ << " of the factors");
+    }
+    return in;
+  }
+
+  /// Block i through `in` (from reader()): a reference into memory or read into `buffer`.
+  const PivotBlock<Scalar>& get(int i, PivotBlock<Scalar>& buffer, std::istream& in) const
+  {
+    if (!out_of_core()) return blocks_[static_cast<std::size_t>(i)];
+    return read_block(in, i, buffer);
+  }
+
+private:
+  const PivotBlock<Scalar>& read_block(std::istream& file, int i, PivotBlock<Scalar>& buffer) const
+  {
+    file.seekg(offsets_[static_cast<std::size_t>(i)]);
     std::int32_t header[4];
-    read(header, 4);
+    read_from(file, header, 4);
     buffer.symmetric = header[0] != 0;
     const int k = header[1], nr = header[2], nc = header[3];
     buffer.pivot_rows.resize(static_cast<std::size_t>(k));
     buffer.pivot_cols.resize(buffer.symmetric ? 0u : static_cast<std::size_t>(k));
     buffer.rest_rows.resize(static_cast<std::size_t>(nr));
     buffer.rest_cols.resize(static_cast<std::size_t>(nc));
-    read(buffer.pivot_rows.data(), buffer.pivot_rows.size());
-    read(buffer.pivot_cols.data(), buffer.pivot_cols.size());
-    read(buffer.rest_rows.data(), buffer.rest_rows.size());
-    read(buffer.rest_cols.data(), buffer.rest_cols.size());
+    read_from(file, buffer.pivot_rows.data(), buffer.pivot_rows.size());
+    read_from(file, buffer.pivot_cols.data(), buffer.pivot_cols.size());
+    read_from(file, buffer.rest_rows.data(), buffer.rest_rows.size());
+    read_from(file, buffer.rest_cols.data(), buffer.rest_cols.size());
     buffer.pivot.resize(k, k);
-    read(buffer.pivot.data(), static_cast<std::size_t>(buffer.pivot.size()));
+    read_from(file, buffer.pivot.data(), static_cast<std::size_t>(buffer.pivot.size()));
     buffer.d_diag.resize(buffer.symmetric ? static_cast<std::size_t>(k) : 0u);
     buffer.d_sub.resize(buffer.symmetric ? static_cast<std::size_t>(k) : 0u);
-    read(buffer.d_diag.data(), buffer.d_diag.size());
-    read(buffer.d_sub.data(), buffer.d_sub.size());
+    read_from(file, buffer.d_diag.data(), buffer.d_diag.size());
+    read_from(file, buffer.d_sub.data(), buffer.d_sub.size());
     buffer.lower.resize(nr, k);
-    read(buffer.lower.data(), static_cast<std::size_t>(buffer.lower.size()));
+    read_from(file, buffer.lower.data(), static_cast<std::size_t>(buffer.lower.size()));
     buffer.upper.resize(buffer.symmetric ? 0 : k, buffer.symmetric ? 0 : nc);
-    read(buffer.upper.data(), static_cast<std::size_t>(buffer.upper.size()));
-    CFEBI_NUMERIC_CHECK(file_.good(), "reading the factors back from " << path_ << " failed");
+    read_from(file, buffer.upper.data(), static_cast<std::size_t>(buffer.upper.size()));
+    CFEBI_NUMERIC_CHECK(file.good(), "reading the factors back from " << path_ << " failed");
     return buffer;
   }
 
-private:
+  template <class T>
+  static void read_from(std::istream& file, T* data, std::size_t n)
+  {
+    if (n > 0) file.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(n * sizeof(T)));
+  }
   template <class T>
   void write(const T* data, std::size_t n)
   {
     if (n > 0) file_.write(reinterpret_cast<const char*>(data), static_cast<std::streamsize>(n * sizeof(T)));
-  }
-  template <class T>
-  void read(T* data, std::size_t n)
-  {
-    if (n > 0) file_.read(reinterpret_cast<char*>(data), static_cast<std::streamsize>(n * sizeof(T)));
   }
   void close()
   {
