@@ -13,6 +13,7 @@ option(CFEBI_BUILD_BENCH    "Build the Google Benchmark kernels" ${CFEBI_TOP_LEV
 option(CFEBI_BUILD_EXAMPLES "Build the examples and cfebi-run"   ${CFEBI_TOP_LEVEL})
 option(CFEBI_NATIVE         "Compile tests/bench/examples with -march=native" ON)
 option(CFEBI_SANITIZE       "Compile tests/examples with ASan+UBSan" OFF)
+option(CFEBI_FUZZ           "Build the libFuzzer harnesses of tests/fuzz (clang++ only)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(xsimd 8 REQUIRED)

@@ -135,8 +135,26 @@ class Reader {
   bool has(const std::string& name) const { return object_.contains(name); }
   const nlohmann::json& raw(const std::string& name)
   {
+    if (!has(name)) fail(key(name), "missing");
     used_.insert(name);
     return object_.at(name);
+  }
+
+  /// An integer in [lo, hi] (JSON integers beyond int's range are refused, not wrapped).
+  static int as_integer(const nlohmann::json& v, const std::string& key, int lo, int hi)
+  {
+    const std::string range = std::to_string(lo) + " to " + std::to_string(hi);
+    if (!v.is_number_integer()) fail(key, "expected an integer " + range + ", got " + v.dump());
+    bool in_range = false;
+    if (v.is_number_unsigned()) {  // a non-negative integer; compared as unsigned (hi ≥ 0 here)
+      const std::uint64_t u = v.get<std::uint64_t>();
+      in_range = hi >= 0 && u <= static_cast<std::uint64_t>(hi) && static_cast<std::int64_t>(u) >= lo;
+    } else {
+      const std::int64_t i = v.get<std::int64_t>();
+      in_range = i >= lo && i <= hi;
+    }
+    if (!in_range) fail(key, "must be an integer " + range + " (got " + v.dump() + ")");
+    return static_cast<int>(v.get<std::int64_t>());
   }
 
   static double as_number(const nlohmann::json& v, const std::string& key)
@@ -321,8 +339,7 @@ inline Case parse_case(const std::string& text)
   }
   if (top.has("mesh_level")) {
     const auto& l = top.raw("mesh_level");
-    if (!l.is_number_integer()) Reader::fail("mesh_level", "expected an integer 1 to 5, got " + l.dump());
-    c.mesh_level = l.get<int>();
+    c.mesh_level = Reader::as_integer(l, "mesh_level", 1, 5);
     if (c.mesh_level < 1 || c.mesh_level > 5)
       Reader::fail("mesh_level", "must be 1, 2, 3, 4 or 5 (got " + std::to_string(c.mesh_level) + ")");
   }
@@ -504,9 +521,7 @@ inline Case parse_case(const std::string& text)
         m.kind = g.string("kind");
         if (m.kind != "vertical_bending") Reader::fail(g.key("kind"), "unknown kind " + quote(m.kind) + " (vertical_bending)");
         const auto& o = g.raw("order");
-        if (!o.is_number_integer() || o.get<int>() < 0 || o.get<int>() > 40)
-          Reader::fail(g.key("order"), "expected an integer 0 to 40, got " + o.dump());
-        m.order = o.get<int>();
+        m.order = Reader::as_integer(o, g.key("order"), 0, 40);
         g.finish("a generalised mode has name, kind, order");
         b.generalised_modes.push_back(m);
       }
@@ -552,8 +567,8 @@ inline Case parse_case(const std::string& text)
       const int nb = static_cast<int>(c.bodies.size());
       if (!ab.is_array() || ab.size() != 2 || !ab[0].is_number_integer() || !ab[1].is_number_integer())
         Reader::fail(g.key("bodies"), "expected two body indices [a, b], got " + ab.dump());
-      s.body_a = ab[0].get<int>();
-      s.body_b = ab[1].get<int>();
+      s.body_a = Reader::as_integer(ab[0], g.key("bodies") + "[0]", 0, nb - 1);
+      s.body_b = Reader::as_integer(ab[1], g.key("bodies") + "[1]", 0, nb - 1);
       if (s.body_a < 0 || s.body_a >= nb || s.body_b < 0 || s.body_b >= nb || s.body_a == s.body_b)
         Reader::fail(g.key("bodies"), "must be two different bodies 0 to " + std::to_string(nb - 1) + " (got " + ab.dump() + ")");
       const int n = c.bodies[static_cast<std::size_t>(s.body_a)].n_modes() + c.bodies[static_cast<std::size_t>(s.body_b)].n_modes();

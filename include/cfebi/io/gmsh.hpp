@@ -231,8 +231,9 @@ mesh::Mesh<E> read_gmsh(std::istream& in)
         tok.next<int>("an entity tag");
         const int parametric = tok.next<int>("the parametric flag");
         const auto n = tok.next<std::size_t>("a node count");
-        std::vector<long long> tags(n);
-        for (auto& t : tags) t = tok.next<long long>("a node tag");
+        // grown as tags are read, never sized by the count the file announces
+        std::vector<long long> tags;
+        for (std::size_t i = 0; i < n; ++i) tags.push_back(tok.next<long long>("a node tag"));
         for (long long t : tags) {
           mesh::Point3 x{tok.next<double>("x"), tok.next<double>("y"), tok.next<double>("z")};
           if (parametric)
