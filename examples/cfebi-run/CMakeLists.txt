@@ -55,6 +55,27 @@ if(CFEBI_BUILD_TESTS)
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/field_points
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_field.cmake)
   set_tests_properties(cfebi-run.field_points PROPERTIES LABELS example TIMEOUT 300)
+  # WAMIT-format output: the files read back to results.json to 1e-9 (two bodies, a bending and a
+  # combined mode, ULEN 2.5, two frequencies and headings; and the progress lines); the hemisphere
+  # of WEC-Sim's published WAMIT run (tests/data/wamit/README.md) with --wamit: |X| of surge,
+  # heave, pitch within 0.5 %, phases within 0.25 deg, C33, C44, C55 within 0.5 % (measured
+  # ≤ 0.17 %, 0.03 deg, 0.13 %).
+  add_executable(cfebi-run-wamit-reader tests/wamit_reader.cpp)
+  target_link_libraries(cfebi-run-wamit-reader PRIVATE cfebi_dev nlohmann_json::nlohmann_json)
+  add_test(NAME cfebi-run.wamit
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DREADER=$<TARGET_FILE:cfebi-run-wamit-reader>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/wamit.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/wamit
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_wamit.cmake)
+  set_tests_properties(cfebi-run.wamit PROPERTIES LABELS example TIMEOUT 60)
+  add_test(NAME cfebi-run.wamit_published
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DREADER=$<TARGET_FILE:cfebi-run-wamit-reader>
+                   -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/wamit_sphere.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/wamit_published
+                   -DPUBLISHED=${PROJECT_SOURCE_DIR}/tests/data/wamit/wec_sim_sphere -DMODES=1,3,5
+                   -DTOL_MOD=0.005 -DTOL_PHASE=0.25
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_wamit.cmake)
+  set_tests_properties(cfebi-run.wamit_published PROPERTIES LABELS example TIMEOUT 60)
   # Irregular frequencies (--check only): the given box 1.5 has ν_11 = 1.5162 (m = n = 1, the
   # even-x/even-y class), within 5 % of k = 1.52, and is reported; the automatic box avoids it.
   add_test(NAME cfebi-run.irregular_given_box
@@ -65,8 +86,8 @@ if(CFEBI_BUILD_TESTS)
            COMMAND cfebi-run ${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/irregular_automatic_box.json --check)
   set_tests_properties(cfebi-run.irregular_automatic_box PROPERTIES LABELS example
     PASS_REGULAR_EXPRESSION "case is valid: .* 0 irregular-frequency warnings")
-  # Bad input: exit code ≠ 0, a message matching the regular expression in tests/bad/<name>.expect
-  # (it names the key and the problem), and no results.json.
+  # Bad input: exit code 2, a message matching the regular expression in tests/bad/<name>.expect
+  # (it names the key and the problem), and the output directory untouched (run_bad.cmake).
   file(GLOB bad_cases RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad ${CMAKE_CURRENT_SOURCE_DIR}/tests/bad/*.json)
   foreach(bad IN LISTS bad_cases)
     get_filename_component(name ${bad} NAME_WE)

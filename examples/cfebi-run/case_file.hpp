@@ -82,6 +82,9 @@ struct Case {
   bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
   /// "output": {"field_points": [[x, y, z], ...]}: also write field.csv, the wave field there
   std::vector<std::array<double, 3>> field_points;
+  /// "output": {"wamit": true} or {"wamit": {"ulen": L}}: also write the WAMIT-format files
+  /// (include/cfebi/io/wamit.hpp) with length scale L (default 1)
+  std::optional<double> wamit_ulen;
   std::vector<CombinedSpec> combined_modes;
   std::vector<CouplingSpec> couplings;
   /// "symmetry": "auto" (default: every mirror plane of the arrangement), "none", "x" (the plane
@@ -327,7 +330,19 @@ inline Case parse_case(const std::string& text)
         c.field_points.push_back(x);
       }
     }
-    o.finish("output has pressures, field_points");
+    if (o.has("wamit")) {
+      const auto& v = o.raw("wamit");
+      if (v.is_boolean()) {
+        if (v.get<bool>()) c.wamit_ulen = 1.0;
+      } else if (v.is_object()) {
+        Reader w(v, "output.wamit");
+        c.wamit_ulen = w.has("ulen") ? w.positive("ulen") : 1.0;
+        w.finish("output.wamit has ulen");
+      } else {
+        Reader::fail("output.wamit", "expected true, false or {\"ulen\": L}, got " + detail::type_name(v));
+      }
+    }
+    o.finish("output has pressures, field_points, wamit");
   }
 
   if (!top.has("bodies")) Reader::fail("bodies", "missing");

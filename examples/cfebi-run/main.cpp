@@ -8,6 +8,9 @@
 //                                          (as the case key "output": {"pressures": true})
 //        with "output": {"field_points": [[x, y, z], ...]} also DIR/field.csv: φ, ∇φ and η at
 //                                          those points (hydro/field.hpp, docs/field-output.md)
+//        cfebi-run CASE.json -o DIR --wamit     also the WAMIT-format files DIR/CASE.1 .2 .3 .4 .hst
+//                                          (as "output": {"wamit": true} or {"wamit": {"ulen": L}};
+//                                          io/wamit.hpp, docs/case-file.md "WAMIT-format output")
 //
 // What:  the case runner of cfebi. A JSON case file (docs/case-file.md) names the water (ρ, g,
 //        depth), the bodies (canonical shapes or gmsh meshes), the mesh level, the frequencies and
@@ -15,7 +18,8 @@
 //        frequencies ≥ 5 % from every requested frequency, solves the coupled FE/BIE system once
 //        per frequency for the six rigid modes of every body and every heading, and writes the
 //        added mass, damping and exciting forces (SI units) to DIR/results.json, plus CSV tables.
-//        Progress goes to stderr.
+//        Progress goes to stderr: after each frequency "[i/n]", the fraction done, the elapsed and
+//        the estimated remaining time (one line per frequency, or one updating line on a terminal).
 //
 // Sections: 1. command line; 2. frequencies; 3. boxes; 4. meshes; 5. the study (hydro/study.hpp:
 //        bodies, modes, motions, the sweep); 6. output.
@@ -33,11 +37,13 @@
 #include <cfebi/hydro/hydrostatics.hpp>
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/io/gmsh.hpp>
+#include <cfebi/io/wamit.hpp>
 #include <cfebi/mesh/quality.hpp>
 #include <cfebi/mesh/shapes.hpp>
 
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <complex>
@@ -45,11 +51,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
 #include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -74,12 +83,13 @@ struct Options {
   std::string case_path, output_dir, write_mesh;
   bool check_only = false;
   bool pressures = false;
+  bool wamit = false;
   std::optional<int> mesh_level;
   std::optional<double> depth;
 };
 
 const char* usage =
-    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures]\n";
+    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit]\n";
 
 Options parse_command_line(int argc, char** argv)
 {
@@ -93,6 +103,7 @@ Options parse_command_line(int argc, char** argv)
     if (a == "-o") o.output_dir = value();
     else if (a == "--check") o.check_only = true;
     else if (a == "--pressures") o.pressures = true;
+    else if (a == "--wamit") o.wamit = true;
     else if (a == "--write-mesh") o.write_mesh = value();
     else if (a == "--mesh-level") {
       const std::string v = value();
@@ -469,6 +480,60 @@ nlohmann::json affected_irrep_names(hydro::SymmetryChoice planes, const bie::Box
 }
 std::string depth_text(double d) { return std::isfinite(d) ? num(d) : std::string("infinite"); }
 
+/// The output directory DIR must be a directory that can be written, or one that can be made: its
+/// nearest existing ancestor a writable directory. Checked before anything is meshed or solved,
+/// and without touching DIR.
+void check_output_dir(const std::string& d)
+{
+  namespace fs = std::filesystem;
+  const fs::path p = fs::absolute(d);
+  std::error_code ec;
+  if (fs::exists(p, ec)) {
+    if (!fs::is_directory(p, ec)) throw CaseError("command line: -o " + d + ": exists and is not a directory");
+    if (::access(p.c_str(), W_OK | X_OK) != 0)
+      throw CaseError("command line: -o " + d + ": the directory is not writable (" + std::strerror(errno) + ")");
+    return;
+  }
+  fs::path a = p.parent_path();
+  while (a != a.root_path() && !fs::exists(a, ec)) a = a.parent_path();
+  if (!fs::is_directory(a, ec)) throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() + " is not a directory");
+  if (::access(a.c_str(), W_OK | X_OK) != 0)
+    throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() + " is not writable (" + std::strerror(errno) + ")");
+}
+
+/// The case's name: the case file's name without ".json" (the stem of the WAMIT files).
+std::string case_name(const std::string& path)
+{
+  std::string n = std::filesystem::path(path).filename().string();
+  if (n.size() > 5 && n.compare(n.size() - 5, 5, ".json") == 0) n.resize(n.size() - 5);
+  return n;
+}
+
+/// Progress after frequency i of n: "[i/n]", the frequency, its time, the fraction done, the
+/// elapsed time and the remaining time estimated from the mean time per frequency so far. On a
+/// terminal one line is rewritten (\r); otherwise one line per frequency.
+class Progress {
+ public:
+  explicit Progress(const std::vector<hydro::Frequency>& freq) : freq_(freq), tty_(::isatty(::fileno(stderr)) != 0) {}
+  void operator()(int i, double seconds)
+  {
+    const auto& f = freq_[static_cast<std::size_t>(i)];
+    const int n = static_cast<int>(freq_.size()), done = i + 1;
+    solved_s_ += seconds;
+    const double remaining = solved_s_ / done * (n - done);
+    std::fprintf(stderr, "%scfebi-run: [%d/%d] omega = %.6g rad/s, k = %.6g 1/m: %.1f s; %.0f %% done, elapsed %.1f s, about %.1f s left%s",
+                 tty_ ? "\r" : "", done, n, f.omega(), f.wavenumber(), seconds, 100.0 * done / n, seconds_since(t0_), remaining,
+                 tty_ ? (done == n ? "\033[K\n" : "\033[K") : "\n");
+    std::fflush(stderr);
+  }
+
+ private:
+  const std::vector<hydro::Frequency>& freq_;
+  bool tty_;
+  double solved_s_ = 0;
+  std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
+
 void write_text(const std::filesystem::path& p, const std::string& text)
 {
   std::ofstream out(p);
@@ -498,6 +563,7 @@ int run(const Options& opt)
   } catch (const CaseError& e) {
     throw CaseError(e.what());
   }
+  if (!opt.check_only) check_output_dir(opt.output_dir);
   const auto freq = frequencies(c);
   std::vector<double> nus;
   double k_max = 0;
@@ -609,11 +675,8 @@ int run(const Options& opt)
   // -- the sweep ------------------------------------------------------------------------------
   std::fprintf(stderr, "cfebi-run: %d modes (%d independent), %d of %d bodies free\n", n_modes, model.modes.n_independent(),
                static_cast<int>(std::count(model.floating.begin(), model.floating.end(), 1)), nb);
-  const hydro::StudyResult result = hydro::solve_study(study, model, [&](int i, double seconds) {
-    const auto& f = freq[static_cast<std::size_t>(i)];
-    std::fprintf(stderr, "cfebi-run: [%d/%zu] omega = %.6g rad/s, k = %.6g 1/m: %.1f s\n", i + 1, freq.size(), f.omega(),
-                 f.wavenumber(), seconds);
-  });
+  Progress progress(freq);
+  const hydro::StudyResult result = hydro::solve_study(study, model, std::ref(progress));
   std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J; symmetry %s, %d nodes solved per irrep), sweep %.1f s\n",
                result.timing.setup_s, result.n_nodes, result.n_jump_nodes, std::string(hydro::to_string(result.symmetry)).c_str(),
                result.n_solved_nodes, result.timing.sweep_s);
@@ -802,6 +865,11 @@ int run(const Options& opt)
     fo.close();
     if (!fo) throw std::runtime_error("cannot write " + (dir / "field.csv").string());
   }
+  // WAMIT-format files DIR/<case>.1 .2 .3 .4 .hst (io/wamit.hpp); earlier ones removed otherwise
+  const std::string stem = case_name(opt.case_path);
+  for (const char* extension : {".1", ".2", ".3", ".4", ".hst"}) std::filesystem::remove(dir / (stem + extension));
+  if (opt.wamit || c.wamit_ulen)
+    io::write_wamit(dir / stem, result, model.motion_model.restoring, {c.rho, c.g, c.wamit_ulen.value_or(1.0)});
   // results.json last, complete or not at all
   write_text(dir / "results.json.part", out.dump(1) + "\n");
   std::filesystem::rename(dir / "results.json.part", dir / "results.json");

@@ -1,17 +1,31 @@
-# Runs cfebi-run on a bad case: it must exit with a code ≠ 0, print a message matching the
-# regular expression in EXPECT_FILE, and leave no results.json in OUT.
+# Runs cfebi-run on a bad case: it must exit with code 2, print a message matching the regular
+# expression in EXPECT_FILE, and leave the output directory untouched (OUT is not created).
+# A case named output_dir_* is run with -o OUT/plain_file/out, under a regular file
+# OUT/plain_file: an output directory that cannot be made; the file must be left as it was.
 # -DRUNNER= -DCASE= -DOUT= -DEXPECT_FILE= [-DARGS=extra;arguments]
 file(REMOVE_RECURSE "${OUT}")
 file(READ "${EXPECT_FILE}" expect)
 string(STRIP "${expect}" expect)
-execute_process(COMMAND "${RUNNER}" "${CASE}" -o "${OUT}" ${ARGS} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
+get_filename_component(name "${CASE}" NAME_WE)
+set(dir "${OUT}")
+if(name MATCHES "^output_dir_")
+  file(WRITE "${OUT}/plain_file" "not a directory\n")
+  set(dir "${OUT}/plain_file/out")
+endif()
+execute_process(COMMAND "${RUNNER}" "${CASE}" -o "${dir}" ${ARGS} RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_VARIABLE out)
 message(STATUS "exit code ${rc}; stderr: ${err}")
-if(rc EQUAL 0)
-  message(FATAL_ERROR "cfebi-run accepted the bad case ${CASE}")
+if(NOT rc EQUAL 2)
+  message(FATAL_ERROR "cfebi-run exited with ${rc} on the bad case ${CASE} (2 expected)")
 endif()
 if(NOT err MATCHES "${expect}")
   message(FATAL_ERROR "the message does not match '${expect}'")
 endif()
-if(EXISTS "${OUT}/results.json")
-  message(FATAL_ERROR "cfebi-run wrote ${OUT}/results.json for a bad case")
+if(name MATCHES "^output_dir_")
+  file(READ "${OUT}/plain_file" content)
+  file(GLOB left RELATIVE "${OUT}" "${OUT}/*")
+  if(NOT content STREQUAL "not a directory\n" OR NOT left STREQUAL "plain_file")
+    message(FATAL_ERROR "cfebi-run changed ${OUT} for a bad output directory (left: ${left})")
+  endif()
+elseif(EXISTS "${OUT}")
+  message(FATAL_ERROR "cfebi-run created or wrote ${OUT} for a bad case")
 endif()

@@ -17,6 +17,12 @@ foreach(f IN ITEMS results.json radiation.csv excitation.csv boxes.csv motions.c
     message(FATAL_ERROR "cfebi-run wrote no ${OUT}/${f}")
   endif()
 endforeach()
+# WAMIT-format files only when asked for ("output": {"wamit": ...} or --wamit)
+get_filename_component(case_name "${CASE}" NAME_WE)
+file(GLOB wamit_files "${OUT}/${case_name}.*")
+if(wamit_files)
+  message(FATAL_ERROR "cfebi-run wrote WAMIT-format files without being asked: ${wamit_files}")
+endif()
 if(SAMPLE STREQUAL "hemisphere")
   # Hulme (1982) Tables 1, 2 as in tests/coupled/test_hemisphere.cpp and examples/05-hemisphere:
   # A/(ρ(2/3)πa³), B/(ρ(2/3)πa³ω) for heave, heave, surge, surge at Ka = 0.5 and 1; at
