@@ -246,6 +246,80 @@ inline detail::Extent body_extent(const BodySpec& b, double water_depth)
   return {c * b.length / 2 + s * b.radius, s * b.length / 2 + c * b.radius, b.radius};
 }
 
+/// The key path ("output.wamit.ulen", "frequencies.omega[0]") of the value at which a SAX parse
+/// fails: names the key of a number that overflows a double (1e999), which JSON readers refuse
+/// before any key is read.
+class FailurePath : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string path;
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+#if NLOHMANN_JSON_VERSION_MAJOR > 3 || (NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR >= 8)
+  bool binary(binary_t&) override { return value(); }
+#endif
+  bool start_object(std::size_t) override
+  {
+    value();
+    stack_.push_back({true, "", -1});
+    return true;
+  }
+  bool key(string_t& k) override
+  {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override
+  {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override
+  {
+    value();
+    stack_.push_back({false, "", -1});
+    return true;
+  }
+  bool end_array() override
+  {
+    stack_.pop_back();
+    return true;
+  }
+  /// The failing value is the innermost object's last key's, or the innermost array's next element.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override
+  {
+    path.clear();
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    for (const Level& l : stack_) {
+      if (l.object) {
+        if (!path.empty()) path += '.';
+        path += l.key;
+      } else {
+        path += '[';
+        path += std::to_string(l.index);
+        path += ']';
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::string key;
+    int index;
+  };
+  std::vector<Level> stack_;
+  bool value()
+  {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+};
+
 /// Parses and checks the case file's text; `name` is used in messages.
 inline Case parse_case(const std::string& text)
 {
@@ -256,6 +330,11 @@ inline Case parse_case(const std::string& text)
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error; out_of_range for 1e999
+    if (e.id == 406) {  // a number that overflows a double: name its key
+      FailurePath where;
+      nlohmann::json::sax_parse(text, &where);
+      if (!where.path.empty()) throw CaseError(where.path + ": must be finite (not valid JSON: " + e.what() + ")");
+    }
     std::string hint;
     for (const char* word : {"NaN", "Infinity"})
       if (text.find(word) != std::string::npos) hint = " (NaN and Infinity are not JSON numbers; deep water is \"depth\": \"infinite\")";
