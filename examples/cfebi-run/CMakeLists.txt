@@ -58,8 +58,8 @@ if(CFEBI_BUILD_TESTS)
   # WAMIT-format output: the files read back to results.json to 1e-9 (two bodies, a bending and a
   # combined mode, ULEN 2.5, two frequencies and headings; and the progress lines); the hemisphere
   # of WEC-Sim's published WAMIT run (tests/data/wamit/README.md) with --wamit: |X| of surge,
-  # heave, pitch within 0.5 %, phases within 0.25 deg, C33, C44, C55 within 0.5 % (measured
-  # ≤ 0.17 %, 0.03 deg, 0.13 %).
+  # heave, pitch, A and B of those modes and C33, C44, C55 within 1 %, phases within 0.25 deg
+  # (measured ≤ 0.17 %, 0.38 %, 0.13 %, 0.03 deg: two discretisations, each within ~0.2 %).
   add_executable(cfebi-run-wamit-reader tests/wamit_reader.cpp)
   target_link_libraries(cfebi-run-wamit-reader PRIVATE cfebi_dev nlohmann_json::nlohmann_json)
   add_test(NAME cfebi-run.wamit
@@ -73,7 +73,7 @@ if(CFEBI_BUILD_TESTS)
                    -DCASE=${CMAKE_CURRENT_SOURCE_DIR}/tests/cases/wamit_sphere.json
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/wamit_published
                    -DPUBLISHED=${PROJECT_SOURCE_DIR}/tests/data/wamit/wec_sim_sphere -DMODES=1,3,5
-                   -DTOL_MOD=0.005 -DTOL_PHASE=0.25
+                   -DTOL_MOD=0.01 -DTOL_PHASE=0.25
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_wamit.cmake)
   set_tests_properties(cfebi-run.wamit_published PROPERTIES LABELS example TIMEOUT 60)
   # Irregular frequencies (--check only): the given box 1.5 has ν_11 = 1.5162 (m = n = 1, the

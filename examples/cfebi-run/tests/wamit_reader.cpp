@@ -11,8 +11,9 @@
 //   wamit_reader compare PUBLISHED_STEM STEM MODES TOL_MOD TOL_PHASE_DEG
 //       compares STEM.3 with PUBLISHED_STEM.3 (a WAMIT run of the same geometry) at every period and
 //       heading of STEM.3, for the modes MODES (comma-separated, e.g. 1,3,5): |Mod| within TOL_MOD of
-//       the published |Mod| (relative) and the phase within TOL_PHASE_DEG; and STEM.hst's (3,3),
-//       (4,4), (5,5) within TOL_MOD of the published ones.
+//       the published |Mod| (relative) and the phase within TOL_PHASE_DEG; STEM.1's Abar and Bbar
+//       within TOL_MOD at the periods of PUBLISHED_STEM.1, for the pairs of MODES that are not zero;
+//       and STEM.hst's (3,3), (4,4), (5,5) within TOL_MOD of the published ones.
 //
 // Rows are whitespace-separated numbers; a first line that is not (WAMIT's own files carry a title
 // line) is skipped. A mode is a rotation (its scaling exponent one higher) when its label in
@@ -257,6 +258,32 @@ int compare(int argc, char** argv)
     ++compared;
   }
   check(compared > 0, "compared " + std::to_string(compared) + " rows of " + stem + ".3");
+  // .1 at the published periods: the pairs (I, J) of MODES with a published |Abar| or |Bbar| above
+  // 1e-3 of the largest (the others are zero by symmetry, WAMIT's panel noise)
+  const auto one_theirs = read_rows(published + ".1", 5), one_ours = read_rows(stem + ".1", 5);
+  double largest = 0;
+  for (const auto& t : one_theirs) largest = std::max({largest, std::abs(t[3]), std::abs(t[4])});
+  int compared_1 = 0;
+  for (const auto& t : one_theirs) {
+    const int i = static_cast<int>(t[1]), j = static_cast<int>(t[2]);
+    if (std::find(modes.begin(), modes.end(), i) == modes.end() || std::find(modes.begin(), modes.end(), j) == modes.end()) continue;
+    if (std::max(std::abs(t[3]), std::abs(t[4])) < 1e-3 * largest) continue;
+    const std::vector<double>* match = nullptr;
+    for (const auto& o : one_ours)
+      if (std::abs(t[0] - o[0]) <= 1e-5 * t[0] && static_cast<int>(o[1]) == i && static_cast<int>(o[2]) == j) match = &o;
+    if (!match) {
+      check(false, "no row of " + stem + ".1 for the published PER " + num(t[0]) + ", I " + std::to_string(i) + ", J " + std::to_string(j));
+      continue;
+    }
+    const auto& o = *match;
+    const double da = std::abs(o[3] - t[3]) / std::abs(t[3]), db = std::abs(o[4] - t[4]) / std::abs(t[4]);
+    char what[256];
+    std::snprintf(what, sizeof what, ".1 PER %.4f I %d J %d: Abar %.5g vs %.5g (%.2f %%), Bbar %.5g vs %.5g (%.2f %%)", o[0], i, j, o[3],
+                  t[3], 100 * da, o[4], t[4], 100 * db);
+    check(da <= tol_mod && db <= tol_mod, what);
+    ++compared_1;
+  }
+  check(compared_1 > 0, "compared " + std::to_string(compared_1) + " rows of " + stem + ".1");
   const auto hst_theirs = read_rows(published + ".hst", 3), hst_ours = read_rows(stem + ".hst", 3);
   for (int k : {3, 4, 5}) {
     double a = NAN, b = NAN;
