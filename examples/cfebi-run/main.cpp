@@ -489,16 +489,21 @@ void check_output_dir(const std::string& d)
   const fs::path p = fs::absolute(d);
   std::error_code ec;
   if (fs::exists(p, ec)) {
-    if (!fs::is_directory(p, ec)) throw CaseError("command line: -o " + d + ": exists and is not a directory");
+    if (!fs::is_directory(p, ec))
+      throw CaseError("command line: -o " + d + ": exists and is not a directory");
     if (::access(p.c_str(), W_OK | X_OK) != 0)
-      throw CaseError("command line: -o " + d + ": the directory is not writable (" + std::strerror(errno) + ")");
+      throw CaseError("command line: -o " + d + ": the directory is not writable (" +
+                      std::strerror(errno) + ")");
     return;
   }
   fs::path a = p.parent_path();
   while (a != a.root_path() && !fs::exists(a, ec)) a = a.parent_path();
-  if (!fs::is_directory(a, ec)) throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() + " is not a directory");
+  if (!fs::is_directory(a, ec))
+    throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() +
+                    " is not a directory");
   if (::access(a.c_str(), W_OK | X_OK) != 0)
-    throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() + " is not writable (" + std::strerror(errno) + ")");
+    throw CaseError("command line: -o " + d + ": cannot be made: " + a.string() +
+                    " is not writable (" + std::strerror(errno) + ")");
 }
 
 /// The case's name: the case file's name without ".json" (the stem of the WAMIT files).
@@ -514,16 +519,21 @@ std::string case_name(const std::string& path)
 /// terminal one line is rewritten (\r); otherwise one line per frequency.
 class Progress {
  public:
-  explicit Progress(const std::vector<hydro::Frequency>& freq) : freq_(freq), tty_(::isatty(::fileno(stderr)) != 0) {}
+  explicit Progress(const std::vector<hydro::Frequency>& freq)
+      : freq_(freq), tty_(::isatty(::fileno(stderr)) != 0)
+  {
+  }
   void operator()(int i, double seconds)
   {
     const auto& f = freq_[static_cast<std::size_t>(i)];
     const int n = static_cast<int>(freq_.size()), done = i + 1;
     solved_s_ += seconds;
     const double remaining = solved_s_ / done * (n - done);
-    std::fprintf(stderr, "%scfebi-run: [%d/%d] omega = %.6g rad/s, k = %.6g 1/m: %.1f s; %.0f %% done, elapsed %.1f s, about %.1f s left%s",
-                 tty_ ? "\r" : "", done, n, f.omega(), f.wavenumber(), seconds, 100.0 * done / n, seconds_since(t0_), remaining,
-                 tty_ ? (done == n ? "\033[K\n" : "\033[K") : "\n");
+    std::fprintf(stderr,
+                 "%scfebi-run: [%d/%d] omega = %.6g rad/s, k = %.6g 1/m: %.1f s; %.0f %% done, "
+                 "elapsed %.1f s, about %.1f s left%s",
+                 tty_ ? "\r" : "", done, n, f.omega(), f.wavenumber(), seconds, 100.0 * done / n,
+                 seconds_since(t0_), remaining, tty_ ? (done == n ? "\033[K\n" : "\033[K") : "\n");
     std::fflush(stderr);
   }
 

@@ -42,7 +42,8 @@ StudyResult made_by_hand()
   modes.add_combined("mixed", {{"body0:surge", 1.0}, {"body0:roll", 1.0}});
   const int n = modes.n_modes();
   FrequencyResult f;
-  f.frequency = cfebi::hydro::Frequency::from_omega(2.0, {1000.0, 10.0, std::numeric_limits<double>::infinity()});
+  f.frequency = cfebi::hydro::Frequency::from_omega(
+      2.0, {1000.0, 10.0, std::numeric_limits<double>::infinity()});
   f.headings = {pi / 6};
   f.mode_set = modes;
   f.modes = modes.labels();
@@ -67,9 +68,11 @@ const cfebi::io::WamitScale scale{1000.0, 10.0, 2.0};
 
 }  // namespace
 
-TEST_CASE("the .3 file holds the conjugate of cfebi's X over rho g L^m, its phase of e^{+iwt}", "[io][property]")
+TEST_CASE("the .3 file holds the conjugate of cfebi's X over rho g L^m, its phase of e^{+iwt}",
+          "[io][property]")
 {
-  const auto t = rows(cfebi::io::wamit_excitation(made_by_hand(), scale, cfebi::io::WamitExcitation::direct));
+  const auto t =
+      rows(cfebi::io::wamit_excitation(made_by_hand(), scale, cfebi::io::WamitExcitation::direct));
   REQUIRE(t.size() == 8);  // one frequency, one heading, 8 modes
   for (std::size_t i = 0; i < t.size(); ++i) {
     REQUIRE(t[i].size() == 7);
@@ -87,11 +90,13 @@ TEST_CASE("the .3 file holds the conjugate of cfebi's X over rho g L^m, its phas
   CHECK(t[3][6] == Approx(-1.0 / 80000).epsilon(1e-10));
   CHECK(t[3][4] == Approx(-90.0).epsilon(1e-10));
   // the .2 file is the Haskind X (here twice the direct one)
-  const auto h = rows(cfebi::io::wamit_excitation(made_by_hand(), scale, cfebi::io::WamitExcitation::haskind));
+  const auto h =
+      rows(cfebi::io::wamit_excitation(made_by_hand(), scale, cfebi::io::WamitExcitation::haskind));
   CHECK(h[0][5] == Approx(4.0 / 40000).epsilon(1e-10));
 }
 
-TEST_CASE("the .1 file scales A by rho L^k and B by rho omega L^k, k = 3 + rotations", "[io][property]")
+TEST_CASE("the .1 file scales A by rho L^k and B by rho omega L^k, k = 3 + rotations",
+          "[io][property]")
 {
   const auto t = rows(cfebi::io::wamit_added_mass_damping(made_by_hand(), scale));
   REQUIRE(t.size() == 64);
@@ -99,13 +104,21 @@ TEST_CASE("the .1 file scales A by rho L^k and B by rho omega L^k, k = 3 + rotat
   CHECK(at(2, 5)[1] == 2.0);
   CHECK(at(2, 5)[2] == 5.0);
   // modes 1-3 and 8 ("mixed") translations, 4-6 and 7 ("tilt") rotations; ρ = 1000, ω = 2, L = 2
-  for (const auto& [i, j, k] : {std::tuple{1, 1, 3}, {1, 4, 4}, {4, 1, 4}, {4, 6, 5}, {7, 7, 5}, {7, 1, 4}, {8, 8, 3}, {8, 5, 4}}) {
+  for (const auto& [i, j, k] : {std::tuple{1, 1, 3},
+                                {1, 4, 4},
+                                {4, 1, 4},
+                                {4, 6, 5},
+                                {7, 7, 5},
+                                {7, 1, 4},
+                                {8, 8, 3},
+                                {8, 5, 4}}) {
     CHECK(at(i, j)[3] == Approx(1.0 / (1000 * std::pow(2.0, k))).epsilon(1e-10));
     CHECK(at(i, j)[4] == Approx(4.0 / (1000 * 2.0 * std::pow(2.0, k))).epsilon(1e-10));
   }
 }
 
-TEST_CASE("the .4 file holds the conjugate of the motions times L^n, n = 1 for rotations", "[io][property]")
+TEST_CASE("the .4 file holds the conjugate of the motions times L^n, n = 1 for rotations",
+          "[io][property]")
 {
   const auto t = rows(cfebi::io::wamit_motions(made_by_hand(), scale));
   REQUIRE(t.size() == 8);
@@ -116,7 +129,9 @@ TEST_CASE("the .4 file holds the conjugate of the motions times L^n, n = 1 for r
   CHECK(t[4][4] == Approx(-90.0).epsilon(1e-10));
 }
 
-TEST_CASE("the .hst file scales C by rho g L^k, k = 2 + rotations, and combines it for combined modes", "[io][property]")
+TEST_CASE(
+    "the .hst file scales C by rho g L^k, k = 2 + rotations, and combines it for combined modes",
+    "[io][property]")
 {
   Eigen::MatrixXd c = Eigen::MatrixXd::Zero(6, 6);
   c(2, 2) = 3.0e4;
@@ -138,7 +153,10 @@ TEST_CASE("the .hst file scales C by rho g L^k, k = 2 + rotations, and combines 
 TEST_CASE("the WAMIT writer refuses a length scale that is not positive and finite", "[io][errors]")
 {
   const StudyResult r = made_by_hand();
-  for (double l : {0.0, -1.0, std::numeric_limits<double>::infinity(), std::numeric_limits<double>::quiet_NaN()})
-    CHECK_THROWS_AS(cfebi::io::wamit_added_mass_damping(r, {1000.0, 10.0, l}), cfebi::invalid_argument);
-  CHECK_THROWS_AS(cfebi::io::wamit_hydrostatics(r, Eigen::MatrixXd::Zero(5, 5), scale), cfebi::invalid_argument);
+  for (double l : {0.0, -1.0, std::numeric_limits<double>::infinity(),
+                   std::numeric_limits<double>::quiet_NaN()})
+    CHECK_THROWS_AS(cfebi::io::wamit_added_mass_damping(r, {1000.0, 10.0, l}),
+                    cfebi::invalid_argument);
+  CHECK_THROWS_AS(cfebi::io::wamit_hydrostatics(r, Eigen::MatrixXd::Zero(5, 5), scale),
+                  cfebi::invalid_argument);
 }

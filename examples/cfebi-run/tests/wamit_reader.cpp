@@ -9,11 +9,11 @@
 //       rigid modes): |ours − theirs| ≤ TOL |theirs| for each value; checks that Mod and Pha agree
 //       with Re and Im, that every row is there once and that no PER ≤ 0 row is written.
 //   wamit_reader compare PUBLISHED_STEM STEM MODES TOL_MOD TOL_PHASE_DEG
-//       compares STEM.3 with PUBLISHED_STEM.3 (a WAMIT run of the same geometry) at every period and
-//       heading of STEM.3, for the modes MODES (comma-separated, e.g. 1,3,5): |Mod| within TOL_MOD of
-//       the published |Mod| (relative) and the phase within TOL_PHASE_DEG; STEM.1's Abar and Bbar
-//       within TOL_MOD at the periods of PUBLISHED_STEM.1, for the pairs of MODES that are not zero;
-//       and STEM.hst's (3,3), (4,4), (5,5) within TOL_MOD of the published ones.
+//       compares STEM.3 with PUBLISHED_STEM.3 (a WAMIT run of the same geometry) at every period
+//       and heading of STEM.3, for the modes MODES (comma-separated, e.g. 1,3,5): |Mod| within
+//       TOL_MOD of the published |Mod| (relative) and the phase within TOL_PHASE_DEG; STEM.1's Abar
+//       and Bbar within TOL_MOD at the periods of PUBLISHED_STEM.1, for the pairs of MODES that are
+//       not zero; and STEM.hst's (3,3), (4,4), (5,5) within TOL_MOD of the published ones.
 //
 // Rows are whitespace-separated numbers; a first line that is not (WAMIT's own files carry a title
 // line) is skipped. A mode is a rotation (its scaling exponent one higher) when its label in
@@ -71,7 +71,8 @@ std::vector<std::vector<double>> read_rows(const std::string& path, std::size_t 
     first = false;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     if (!numeric || row.size() != columns) {
-      check(false, path + ": a row of " + std::to_string(row.size()) + " numbers (" + std::to_string(columns) + " expected): " + line);
+      check(false, path + ": a row of " + std::to_string(row.size()) + " numbers (" +
+                       std::to_string(columns) + " expected): " + line);
       continue;
     }
     rows.push_back(row);
@@ -90,7 +91,8 @@ int rotational(const std::string& label)
 {
   for (const char* r : {":roll", ":pitch", ":yaw"}) {
     const std::string s = r;
-    if (label.size() > s.size() && label.compare(label.size() - s.size(), s.size(), s) == 0) return 1;
+    if (label.size() > s.size() && label.compare(label.size() - s.size(), s.size(), s) == 0)
+      return 1;
   }
   return 0;
 }
@@ -106,14 +108,16 @@ int frequency_of(double period, const std::vector<double>& omega)
 int heading_of(double beta, const std::vector<double>& headings)
 {
   for (std::size_t h = 0; h < headings.size(); ++h)
-    if (std::abs(beta - headings[h]) <= 1e-9 * (1 + std::abs(headings[h]))) return static_cast<int>(h);
+    if (std::abs(beta - headings[h]) <= 1e-9 * (1 + std::abs(headings[h])))
+      return static_cast<int>(h);
   return -1;
 }
 
 int round_trip(int argc, char** argv)
 {
   if (argc != 7) {
-    std::fprintf(stderr, "usage: wamit_reader round-trip results.json hydrostatics.csv STEM ULEN TOL\n");
+    std::fprintf(stderr,
+                 "usage: wamit_reader round-trip results.json hydrostatics.csv STEM ULEN TOL\n");
     return 2;
   }
   std::ifstream in(argv[2]);
@@ -123,21 +127,25 @@ int round_trip(int argc, char** argv)
   const double rho = r["rho"], g = r["g"];
   const std::vector<double> omega = r["omega"], headings = r["headings_deg"];
   const std::vector<std::string> modes = r["modes"];
-  const int nf = static_cast<int>(omega.size()), nh = static_cast<int>(headings.size()), nm = static_cast<int>(modes.size());
+  const int nf = static_cast<int>(omega.size()), nh = static_cast<int>(headings.size()),
+            nm = static_cast<int>(modes.size());
   std::vector<int> rot;
   for (const auto& m : modes) rot.push_back(rotational(m));
 
   // .1: PER I J Abar Bbar; A = Abar ρ L^k, B = Bbar ρ ω L^k
   {
     const auto rows = read_rows(stem + ".1", 5);
-    check(static_cast<int>(rows.size()) == nf * nm * nm, stem + ".1: " + std::to_string(rows.size()) + " rows, " +
-                                                            std::to_string(nf * nm * nm) + " expected (no PER <= 0 rows)");
+    check(static_cast<int>(rows.size()) == nf * nm * nm,
+          stem + ".1: " + std::to_string(rows.size()) + " rows, " + std::to_string(nf * nm * nm) +
+              " expected (no PER <= 0 rows)");
     double worst = 0;
     std::map<std::tuple<int, int, int>, int> seen;
     for (const auto& row : rows) {
-      const int f = frequency_of(row[0], omega), i = static_cast<int>(row[1]) - 1, j = static_cast<int>(row[2]) - 1;
+      const int f = frequency_of(row[0], omega), i = static_cast<int>(row[1]) - 1,
+                j = static_cast<int>(row[2]) - 1;
       if (f < 0 || i < 0 || i >= nm || j < 0 || j >= nm) {
-        check(false, stem + ".1: a row with PER " + num(row[0]) + ", I " + std::to_string(i + 1) + ", J " + std::to_string(j + 1));
+        check(false, stem + ".1: a row with PER " + num(row[0]) + ", I " + std::to_string(i + 1) +
+                         ", J " + std::to_string(j + 1));
         continue;
       }
       ++seen[{f, i, j}];
@@ -150,19 +158,24 @@ int round_trip(int argc, char** argv)
       }
     }
     check(static_cast<int>(seen.size()) == nf * nm * nm, stem + ".1: every (PER, I, J) once");
-    check(worst <= tol, stem + ".1: A, B recovered to " + num(worst) + " relative (tolerance " + num(tol) + ")");
+    check(worst <= tol,
+          stem + ".1: A, B recovered to " + num(worst) + " relative (tolerance " + num(tol) + ")");
   }
   // .2, .3, .4: PER BETA I Mod Pha Re Im; cfebi's X = conj(Re + i Im) · scale
-  auto complex_file = [&](const std::string& ext, const std::string& re_key, const std::string& im_key, bool force) {
+  auto complex_file = [&](const std::string& ext, const std::string& re_key,
+                          const std::string& im_key, bool force) {
     const auto rows = read_rows(stem + ext, 7);
-    check(static_cast<int>(rows.size()) == nf * nh * nm, stem + ext + ": " + std::to_string(rows.size()) + " rows, " +
-                                                           std::to_string(nf * nh * nm) + " expected");
+    check(static_cast<int>(rows.size()) == nf * nh * nm,
+          stem + ext + ": " + std::to_string(rows.size()) + " rows, " +
+              std::to_string(nf * nh * nm) + " expected");
     double worst = 0, worst_polar = 0;
     std::map<std::tuple<int, int, int>, int> seen;
     for (const auto& row : rows) {
-      const int f = frequency_of(row[0], omega), h = heading_of(row[1], headings), i = static_cast<int>(row[2]) - 1;
+      const int f = frequency_of(row[0], omega), h = heading_of(row[1], headings),
+                i = static_cast<int>(row[2]) - 1;
       if (f < 0 || h < 0 || i < 0 || i >= nm) {
-        check(false, stem + ext + ": a row with PER " + num(row[0]) + ", BETA " + num(row[1]) + ", I " + std::to_string(i + 1));
+        check(false, stem + ext + ": a row with PER " + num(row[0]) + ", BETA " + num(row[1]) +
+                         ", I " + std::to_string(i + 1));
         continue;
       }
       ++seen[{f, h, i}];
@@ -170,12 +183,16 @@ int round_trip(int argc, char** argv)
       const Complex x = std::conj(Complex(row[5], row[6])) * scale;
       const Complex x0(r[re_key][f][h][i].get<double>(), r[im_key][f][h][i].get<double>());
       worst = std::max(worst, std::abs(x0) == 0 ? std::abs(x) : std::abs(x - x0) / std::abs(x0));
-      // Mod and Pha describe the same complex number as Re and Im (the phase in degrees, of the e^{+iωt} value)
+      // Mod and Pha describe the same complex number as Re and Im (the phase in degrees, of the
+      // e^{+iωt} value)
       const Complex polar = std::polar(row[3], row[4] * pi / 180);
-      worst_polar = std::max(worst_polar, std::abs(polar - Complex(row[5], row[6])) / std::max(row[3], 1e-300));
+      worst_polar = std::max(worst_polar,
+                             std::abs(polar - Complex(row[5], row[6])) / std::max(row[3], 1e-300));
     }
-    check(static_cast<int>(seen.size()) == nf * nh * nm, stem + ext + ": every (PER, BETA, I) once");
-    check(worst <= tol, stem + ext + ": " + re_key + " recovered to " + num(worst) + " relative (tolerance " + num(tol) + ")");
+    check(static_cast<int>(seen.size()) == nf * nh * nm,
+          stem + ext + ": every (PER, BETA, I) once");
+    check(worst <= tol, stem + ext + ": " + re_key + " recovered to " + num(worst) +
+                            " relative (tolerance " + num(tol) + ")");
     check(worst_polar <= tol, stem + ext + ": Mod, Pha agree with Re, Im to " + num(worst_polar));
   };
   complex_file(".2", "excitation_haskind_re", "excitation_haskind_im", true);
@@ -185,8 +202,9 @@ int round_trip(int argc, char** argv)
   // .hst: I J Cbar; C = Cbar ρ g L^k against hydrostatics.csv (C33 … C56 of each floating body)
   {
     const auto rows = read_rows(stem + ".hst", 3);
-    check(static_cast<int>(rows.size()) == nm * nm, stem + ".hst: " + std::to_string(rows.size()) + " rows, " +
-                                                      std::to_string(nm * nm) + " expected");
+    check(static_cast<int>(rows.size()) == nm * nm, stem + ".hst: " + std::to_string(rows.size()) +
+                                                        " rows, " + std::to_string(nm * nm) +
+                                                        " expected");
     std::map<std::pair<int, int>, double> c;
     for (const auto& row : rows) {
       const int i = static_cast<int>(row[0]) - 1, j = static_cast<int>(row[1]) - 1;
@@ -198,7 +216,8 @@ int round_trip(int argc, char** argv)
     std::getline(h, line);  // header
     double worst = 0;
     int n_checked = 0;
-    const std::pair<int, int> entries[] = {{2, 2}, {2, 3}, {2, 4}, {3, 3}, {3, 4}, {3, 5}, {4, 4}, {4, 5}};
+    const std::pair<int, int> entries[] = {{2, 2}, {2, 3}, {2, 4}, {3, 3},
+                                           {3, 4}, {3, 5}, {4, 4}, {4, 5}};
     while (std::getline(h, line)) {
       std::vector<double> cells;
       std::stringstream s(line);
@@ -213,8 +232,10 @@ int round_trip(int argc, char** argv)
         ++n_checked;
       }
     }
-    check(n_checked > 0 && worst <= tol, stem + ".hst: C recovered to " + num(worst) + " relative over " + std::to_string(n_checked) +
-                                             " entries of hydrostatics.csv (tolerance " + num(tol) + ")");
+    check(n_checked > 0 && worst <= tol, stem + ".hst: C recovered to " + num(worst) +
+                                             " relative over " + std::to_string(n_checked) +
+                                             " entries of hydrostatics.csv (tolerance " + num(tol) +
+                                             ")");
     double asym = 0;
     for (const auto& [ij, v] : c) asym = std::max(asym, std::abs(v - c[{ij.second, ij.first}]));
     std::printf("      .hst largest |C_ij - C_ji|: %s\n", num(asym).c_str());
@@ -225,7 +246,8 @@ int round_trip(int argc, char** argv)
 int compare(int argc, char** argv)
 {
   if (argc != 7) {
-    std::fprintf(stderr, "usage: wamit_reader compare PUBLISHED_STEM STEM MODES TOL_MOD TOL_PHASE_DEG\n");
+    std::fprintf(stderr,
+                 "usage: wamit_reader compare PUBLISHED_STEM STEM MODES TOL_MOD TOL_PHASE_DEG\n");
     return 2;
   }
   const std::string published = argv[2], stem = argv[3];
@@ -243,17 +265,22 @@ int compare(int argc, char** argv)
     if (std::find(modes.begin(), modes.end(), i) == modes.end()) continue;
     const std::vector<double>* match = nullptr;
     for (const auto& t : theirs)
-      if (std::abs(t[0] - o[0]) <= 1e-5 * o[0] && std::abs(t[1] - o[1]) <= 1e-6 && static_cast<int>(t[2]) == i) match = &t;
+      if (std::abs(t[0] - o[0]) <= 1e-5 * o[0] && std::abs(t[1] - o[1]) <= 1e-6 &&
+          static_cast<int>(t[2]) == i)
+        match = &t;
     if (!match) {
-      check(false, "no published row for PER " + num(o[0]) + ", BETA " + num(o[1]) + ", I " + std::to_string(i));
+      check(false, "no published row for PER " + num(o[0]) + ", BETA " + num(o[1]) + ", I " +
+                       std::to_string(i));
       continue;
     }
     const auto& t = *match;
     const double dmod = std::abs(o[3] - t[3]) / t[3];
     double dphase = std::remainder(o[4] - t[4], 360.0);
     char what[256];
-    std::snprintf(what, sizeof what, ".3 PER %.4f BETA %g I %d: Mod %.5g vs %.5g (%.2f %%), Pha %.3f vs %.3f deg (%.3f)", o[0], o[1], i,
-                  o[3], t[3], 100 * dmod, o[4], t[4], dphase);
+    std::snprintf(
+        what, sizeof what,
+        ".3 PER %.4f BETA %g I %d: Mod %.5g vs %.5g (%.2f %%), Pha %.3f vs %.3f deg (%.3f)", o[0],
+        o[1], i, o[3], t[3], 100 * dmod, o[4], t[4], dphase);
     check(dmod <= tol_mod && std::abs(dphase) <= tol_phase, what);
     ++compared;
   }
@@ -266,20 +293,27 @@ int compare(int argc, char** argv)
   int compared_1 = 0;
   for (const auto& t : one_theirs) {
     const int i = static_cast<int>(t[1]), j = static_cast<int>(t[2]);
-    if (std::find(modes.begin(), modes.end(), i) == modes.end() || std::find(modes.begin(), modes.end(), j) == modes.end()) continue;
+    if (std::find(modes.begin(), modes.end(), i) == modes.end() ||
+        std::find(modes.begin(), modes.end(), j) == modes.end())
+      continue;
     if (std::max(std::abs(t[3]), std::abs(t[4])) < 1e-3 * largest) continue;
     const std::vector<double>* match = nullptr;
     for (const auto& o : one_ours)
-      if (std::abs(t[0] - o[0]) <= 1e-5 * t[0] && static_cast<int>(o[1]) == i && static_cast<int>(o[2]) == j) match = &o;
+      if (std::abs(t[0] - o[0]) <= 1e-5 * t[0] && static_cast<int>(o[1]) == i &&
+          static_cast<int>(o[2]) == j)
+        match = &o;
     if (!match) {
-      check(false, "no row of " + stem + ".1 for the published PER " + num(t[0]) + ", I " + std::to_string(i) + ", J " + std::to_string(j));
+      check(false, "no row of " + stem + ".1 for the published PER " + num(t[0]) + ", I " +
+                       std::to_string(i) + ", J " + std::to_string(j));
       continue;
     }
     const auto& o = *match;
-    const double da = std::abs(o[3] - t[3]) / std::abs(t[3]), db = std::abs(o[4] - t[4]) / std::abs(t[4]);
+    const double da = std::abs(o[3] - t[3]) / std::abs(t[3]),
+                 db = std::abs(o[4] - t[4]) / std::abs(t[4]);
     char what[256];
-    std::snprintf(what, sizeof what, ".1 PER %.4f I %d J %d: Abar %.5g vs %.5g (%.2f %%), Bbar %.5g vs %.5g (%.2f %%)", o[0], i, j, o[3],
-                  t[3], 100 * da, o[4], t[4], 100 * db);
+    std::snprintf(what, sizeof what,
+                  ".1 PER %.4f I %d J %d: Abar %.5g vs %.5g (%.2f %%), Bbar %.5g vs %.5g (%.2f %%)",
+                  o[0], i, j, o[3], t[3], 100 * da, o[4], t[4], 100 * db);
     check(da <= tol_mod && db <= tol_mod, what);
     ++compared_1;
   }
@@ -292,7 +326,8 @@ int compare(int argc, char** argv)
     for (const auto& o : hst_ours)
       if (o[0] == k && o[1] == k) a = o[2];
     char what[128];
-    std::snprintf(what, sizeof what, ".hst (%d,%d): %.6g vs %.6g (%.3f %%)", k, k, a, b, 100 * std::abs(a - b) / std::abs(b));
+    std::snprintf(what, sizeof what, ".hst (%d,%d): %.6g vs %.6g (%.3f %%)", k, k, a, b,
+                  100 * std::abs(a - b) / std::abs(b));
     check(std::abs(a - b) <= tol_mod * std::abs(b), what);
   }
   return failures == 0 ? 0 : 1;

@@ -74,9 +74,12 @@ namespace detail {
 
 inline void check_scale(const WamitScale& s)
 {
-  CFEBI_REQUIRE(std::isfinite(s.density) && s.density > 0, "density " << s.density << " must be positive");
-  CFEBI_REQUIRE(std::isfinite(s.gravity) && s.gravity > 0, "gravity " << s.gravity << " must be positive");
-  CFEBI_REQUIRE(std::isfinite(s.length) && s.length > 0, "length scale (ULEN) " << s.length << " must be positive");
+  CFEBI_REQUIRE(std::isfinite(s.density) && s.density > 0,
+                "density " << s.density << " must be positive");
+  CFEBI_REQUIRE(std::isfinite(s.gravity) && s.gravity > 0,
+                "gravity " << s.gravity << " must be positive");
+  CFEBI_REQUIRE(std::isfinite(s.length) && s.length > 0,
+                "length scale (ULEN) " << s.length << " must be positive");
 }
 
 inline void append(std::string& out, const char* format, double x)
@@ -93,7 +96,10 @@ inline void append_index(std::string& out, int i)
   out += buffer;
 }
 
-inline void append_value(std::string& out, double x) { append(out, " %17.10E", x); }
+inline void append_value(std::string& out, double x)
+{
+  append(out, " %17.10E", x);
+}
 
 /// One row's Mod, Pha (degrees), Re, Im of the e^{+iωt} amplitude conj(x) / scale.
 inline void append_complex(std::string& out, std::complex<double> x, double scale)
@@ -105,7 +111,10 @@ inline void append_complex(std::string& out, std::complex<double> x, double scal
   append_value(out, w.imag());
 }
 
-inline double period(const hydro::FrequencyResult& r) { return 2 * std::numbers::pi / r.omega(); }
+inline double period(const hydro::FrequencyResult& r)
+{
+  return 2 * std::numbers::pi / r.omega();
+}
 
 }  // namespace detail
 
@@ -127,7 +136,8 @@ inline std::string wamit_added_mass_damping(const hydro::StudyResult& r, const W
   for (const auto& f : r.results)
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < n; ++j) {
-        const double lk = std::pow(s.length, 3 + wamit_rotational(r.modes, i) + wamit_rotational(r.modes, j));
+        const double lk =
+            std::pow(s.length, 3 + wamit_rotational(r.modes, i) + wamit_rotational(r.modes, j));
         detail::append_value(out, detail::period(f));
         detail::append_index(out, i + 1);
         detail::append_index(out, j + 1);
@@ -142,19 +152,23 @@ inline std::string wamit_added_mass_damping(const hydro::StudyResult& r, const W
 enum class WamitExcitation { haskind, direct };
 
 /// The .2 (Haskind) or .3 (direct) file: PER BETA I Mod Pha Re Im of Xbar.
-inline std::string wamit_excitation(const hydro::StudyResult& r, const WamitScale& s, WamitExcitation which)
+inline std::string wamit_excitation(const hydro::StudyResult& r, const WamitScale& s,
+                                    WamitExcitation which)
 {
   detail::check_scale(s);
   std::string out;
   const int n = r.modes.n_modes();
   for (const auto& f : r.results) {
-    const Eigen::MatrixXcd& x = which == WamitExcitation::direct ? f.excitation : f.excitation_haskind;
+    const Eigen::MatrixXcd& x =
+        which == WamitExcitation::direct ? f.excitation : f.excitation_haskind;
     for (int h = 0; h < f.n_headings(); ++h)
       for (int i = 0; i < n; ++i) {
         detail::append_value(out, detail::period(f));
         detail::append_value(out, f.headings[static_cast<std::size_t>(h)] * 180 / std::numbers::pi);
         detail::append_index(out, i + 1);
-        detail::append_complex(out, x(h, i), s.density * s.gravity * std::pow(s.length, 2 + wamit_rotational(r.modes, i)));
+        detail::append_complex(
+            out, x(h, i),
+            s.density * s.gravity * std::pow(s.length, 2 + wamit_rotational(r.modes, i)));
         out += '\n';
       }
   }
@@ -165,8 +179,9 @@ inline std::string wamit_excitation(const hydro::StudyResult& r, const WamitScal
 inline std::string wamit_motions(const hydro::StudyResult& r, const WamitScale& s)
 {
   detail::check_scale(s);
-  CFEBI_REQUIRE(r.motions.size() == r.results.size(), "the result has " << r.motions.size() << " motion tables for "
-                                                                          << r.results.size() << " frequencies");
+  CFEBI_REQUIRE(r.motions.size() == r.results.size(),
+                "the result has " << r.motions.size() << " motion tables for " << r.results.size()
+                                  << " frequencies");
   std::string out;
   const int n = r.modes.n_modes();
   for (std::size_t k = 0; k < r.results.size(); ++k) {
@@ -176,7 +191,8 @@ inline std::string wamit_motions(const hydro::StudyResult& r, const WamitScale& 
         detail::append_value(out, detail::period(f));
         detail::append_value(out, f.headings[static_cast<std::size_t>(h)] * 180 / std::numbers::pi);
         detail::append_index(out, i + 1);
-        detail::append_complex(out, r.motions[k](h, i), 1 / std::pow(s.length, wamit_rotational(r.modes, i)));
+        detail::append_complex(out, r.motions[k](h, i),
+                               1 / std::pow(s.length, wamit_rotational(r.modes, i)));
         out += '\n';
       }
   }
@@ -186,13 +202,15 @@ inline std::string wamit_motions(const hydro::StudyResult& r, const WamitScale& 
 /// The .hst file: I J Cbar for every pair of modes. `restoring` is the hydrostatic restoring
 /// matrix over the independent modes (rigid and generalised: StudyModel::motion_model.restoring)
 /// or over all modes; combined modes c = P m get P C Pᵀ (P = ModeSet::combination).
-inline std::string wamit_hydrostatics(const hydro::StudyResult& r, const Eigen::MatrixXd& restoring, const WamitScale& s)
+inline std::string wamit_hydrostatics(const hydro::StudyResult& r, const Eigen::MatrixXd& restoring,
+                                      const WamitScale& s)
 {
   detail::check_scale(s);
   const int n = r.modes.n_modes(), ni = r.modes.n_independent();
-  CFEBI_REQUIRE(restoring.rows() == restoring.cols() && (restoring.rows() == n || restoring.rows() == ni),
-                "the restoring matrix is " << restoring.rows() << " x " << restoring.cols() << ", must be " << ni << " x "
-                                           << ni << " or " << n << " x " << n);
+  CFEBI_REQUIRE(
+      restoring.rows() == restoring.cols() && (restoring.rows() == n || restoring.rows() == ni),
+      "the restoring matrix is " << restoring.rows() << " x " << restoring.cols() << ", must be "
+                                 << ni << " x " << ni << " or " << n << " x " << n);
   Eigen::MatrixXd c = restoring;
   if (restoring.rows() != n) {
     const Eigen::MatrixXd p = r.modes.combination<Eigen::MatrixXd>();
@@ -204,7 +222,8 @@ inline std::string wamit_hydrostatics(const hydro::StudyResult& r, const Eigen::
       detail::append_index(out, i + 1);
       detail::append_index(out, j + 1);
       detail::append_value(out, c(i, j) / (s.density * s.gravity *
-                                           std::pow(s.length, 2 + wamit_rotational(r.modes, i) + wamit_rotational(r.modes, j))));
+                                           std::pow(s.length, 2 + wamit_rotational(r.modes, i) +
+                                                                  wamit_rotational(r.modes, j))));
       out += '\n';
     }
   return out;
@@ -212,8 +231,8 @@ inline std::string wamit_hydrostatics(const hydro::StudyResult& r, const Eigen::
 
 /// Writes STEM.1, STEM.2, STEM.3, STEM.4 and STEM.hst (STEM a path without extension, e.g.
 /// "out/hemisphere"); throws std::runtime_error naming a file that cannot be written.
-inline void write_wamit(const std::filesystem::path& stem, const hydro::StudyResult& r, const Eigen::MatrixXd& restoring,
-                        const WamitScale& s)
+inline void write_wamit(const std::filesystem::path& stem, const hydro::StudyResult& r,
+                        const Eigen::MatrixXd& restoring, const WamitScale& s)
 {
   const std::pair<const char*, std::string> files[] = {
       {".1", wamit_added_mass_damping(r, s)},
