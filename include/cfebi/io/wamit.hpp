@@ -33,14 +33,17 @@
 /// Im(Xbar) = −Im X / (ρ g L^m), and Pha = arg(conj X) = −arg X, in (−180°, 180°]: the force is
 /// |X| cos(ωt + Pha) when the wave elevation at the origin is A cos(ωt). A and B are real and the
 /// same in both conventions (force −A ξ̈ − B ξ̇). Both codes define the incident wave with its
-/// crest at the origin at t = 0, so no phase shift is added.
+/// crest at the origin at t = 0, so no phase shift is added. The column order, the scaling and the
+/// sign of the phase agree with a published WAMIT run of a floating hemisphere (WEC-Sim's
+/// examples/BEMIO/WAMIT/Sphere; tests/data/wamit/README.md, ctest cfebi-run.wamit_published).
 ///
 /// Modes: I = 1 … 6 are surge, sway, heave, roll, pitch, yaw of body 0 (rotations about its
 /// reference point), 6b + j those of body b; then the generalised modes body by body, then the
 /// combined modes, in the order of StudyResult::labels (I = index + 1). For one body this is
 /// WAMIT's numbering of generalised modes (j = 7, 8, … after the rigid six). For several bodies
-/// with generalised modes it is not WAMIT's (which numbers each body's generalised modes after
-/// its own six rigid ones); the mode labels in results.json name every index. Generalised modes
+/// with generalised modes it is not WAMIT's, which numbers the modes body by body, each body's
+/// generalised modes after its own rigid ones (manual section 9.5; not checked against a
+/// multi-body WAMIT file); StudyResult::labels names every index. Generalised modes
 /// are scaled as translations (r = 0: their displacement field is dimensionless, the
 /// coordinate a length, as WAMIT treats j ≥ 7); a combined mode is a rotation when every one of
 /// its terms is a rigid rotation, a translation otherwise.
