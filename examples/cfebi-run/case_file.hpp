@@ -88,11 +88,16 @@ struct Case {
   bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
   /// "output": {"field_points": [[x, y, z], ...]}: also write field.csv, the wave field there
   std::vector<std::array<double, 3>> field_points;
+  /// "output": {"wamit": true} or {"wamit": {"ulen": L}}: also write the WAMIT-format files
+  /// (include/cfebi/io/wamit.hpp) with length scale L (default 1)
+  std::optional<double> wamit_ulen;
   std::vector<CombinedSpec> combined_modes;
   std::vector<CouplingSpec> couplings;
   /// "symmetry": "auto" (default: every mirror plane of the arrangement), "none", "x" (the plane
   /// x = 0), "y" (y = 0) or "xy" (both)
   std::string symmetry = "auto";
+  /// "threads": the sweep's threads (0, the default: one per core; hydro::Study::threads)
+  int threads = 0;
 };
 
 namespace detail {
@@ -309,6 +314,84 @@ inline void read_hull(Reader& r, BodySpec& b)
 
 }  // namespace detail
 
+/// The key path ("output.wamit.ulen", "frequencies.omega[0]") of the value at which a SAX parse
+/// fails: names the key of a number that overflows a double (1e999), which JSON readers refuse
+/// before any key is read.
+class FailurePath : public nlohmann::json_sax<nlohmann::json> {
+ public:
+  std::string path;
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+#if NLOHMANN_JSON_VERSION_MAJOR > 3 || \
+    (NLOHMANN_JSON_VERSION_MAJOR == 3 && NLOHMANN_JSON_VERSION_MINOR >= 8)
+  bool binary(binary_t&) override
+  {
+    return value();
+  }
+#endif
+  bool start_object(std::size_t) override
+  {
+    value();
+    stack_.push_back({true, "", -1});
+    return true;
+  }
+  bool key(string_t& k) override
+  {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override
+  {
+    stack_.pop_back();
+    return true;
+  }
+  bool start_array(std::size_t) override
+  {
+    value();
+    stack_.push_back({false, "", -1});
+    return true;
+  }
+  bool end_array() override
+  {
+    stack_.pop_back();
+    return true;
+  }
+  /// The failing value is the innermost object's last key's, or the innermost array's next element.
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override
+  {
+    path.clear();
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    for (const Level& l : stack_) {
+      if (l.object) {
+        if (!path.empty()) path += '.';
+        path += l.key;
+      } else {
+        path += '[';
+        path += std::to_string(l.index);
+        path += ']';
+      }
+    }
+    return false;
+  }
+
+ private:
+  struct Level {
+    bool object;
+    std::string key;
+    int index;
+  };
+  std::vector<Level> stack_;
+  bool value()
+  {
+    if (!stack_.empty() && !stack_.back().object) ++stack_.back().index;
+    return true;
+  }
+};
+
 /// Parses and checks the case file's text; `name` is used in messages.
 inline Case parse_case(const std::string& text)
 {
@@ -319,6 +402,11 @@ inline Case parse_case(const std::string& text)
   try {
     doc = nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {  // parse_error; out_of_range for 1e999
+    if (e.id == 406) {  // a number that overflows a double: name its key
+      FailurePath where;
+      nlohmann::json::sax_parse(text, &where);
+      if (!where.path.empty()) throw CaseError(where.path + ": must be finite (not valid JSON: " + e.what() + ")");
+    }
     std::string hint;
     for (const char* word : {"NaN", "Infinity"})
       if (text.find(word) != std::string::npos) hint = " (NaN and Infinity are not JSON numbers; deep water is \"depth\": \"infinite\")";
@@ -392,7 +480,19 @@ inline Case parse_case(const std::string& text)
         c.field_points.push_back(x);
       }
     }
-    o.finish("output has pressures, field_points");
+    if (o.has("wamit")) {
+      const auto& v = o.raw("wamit");
+      if (v.is_boolean()) {
+        if (v.get<bool>()) c.wamit_ulen = 1.0;
+      } else if (v.is_object()) {
+        Reader w(v, "output.wamit");
+        c.wamit_ulen = w.has("ulen") ? w.positive("ulen") : 1.0;
+        w.finish("output.wamit has ulen");
+      } else {
+        Reader::fail("output.wamit", "expected true, false or {\"ulen\": L}, got " + detail::type_name(v));
+      }
+    }
+    o.finish("output has pressures, field_points, wamit");
   }
 
   if (!top.has("bodies")) Reader::fail("bodies", "missing");
@@ -584,8 +684,9 @@ inline Case parse_case(const std::string& text)
     if (c.symmetry != "auto" && c.symmetry != "none" && c.symmetry != "x" && c.symmetry != "y" && c.symmetry != "xy")
       Reader::fail("symmetry", "unknown value " + quote(c.symmetry) + " (auto, none, x, y or xy)");
   }
+  if (top.has("threads")) c.threads = Reader::as_integer(top.raw("threads"), "threads", 0, 4096);
   top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output, combined_modes, couplings, "
-             "symmetry");
+             "symmetry, threads");
 
   // -- checks that need several keys: the body in the water, the box around the body ----------
   for (const BodySpec& b : c.bodies) {

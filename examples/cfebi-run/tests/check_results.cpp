@@ -159,7 +159,7 @@ int main(int argc, char** argv)
       std::ifstream other_in(argv[i + 1]);
       const double tol = std::atof(argv[i + 2]);
       i += 2;
-      check(static_cast<bool>(other_in), std::string("--same-as: cannot open ") + argv[i - 1]);
+      check(static_cast<bool>(other_in), std::string("--same-as: the other run's ") + argv[i - 1] + " opens");
       if (!other_in) continue;
       nlohmann::json o;
       other_in >> o;
