@@ -34,6 +34,7 @@
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/hydro/automatic_mesh.hpp>
+#include <cfebi/hydro/checks.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
@@ -790,6 +791,25 @@ int run(const Options& opt)
   out["timing"] = json{{"setup_s", result.timing.setup_s}, {"sweep_s", result.timing.sweep_s}, {"frequency_s", result.timing.frequency_s}};
   out["symmetry"] = std::string(hydro::to_string(result.symmetry));
   out["irregular_frequency_warnings"] = warn;
+  // the self-checks of every frequency (hydro/checks.hpp), and those beyond their thresholds
+  std::vector<bie::Box> box_list;
+  for (const auto& b : boxes) box_list.push_back(b.box);
+  json checks = json::array(), check_warn = json::array();
+  for (std::size_t i = 0; i < freq.size(); ++i) {
+    const hydro::FrequencyChecks k = hydro::check_frequency(results[i], box_list);
+    checks.push_back({{"added_mass_asymmetry", k.added_mass_asymmetry},
+                      {"damping_asymmetry", k.damping_asymmetry},
+                      {"haskind", k.haskind},
+                      {"energy_relation", k.energy_relation ? json(*k.energy_relation) : json(nullptr)},
+                      {"damping_eigenvalue_ratio", k.damping_eigenvalue_ratio},
+                      {"irregular_distance", k.irregular_distance}});
+    for (const std::string& w : hydro::check_warnings(k)) {
+      std::fprintf(stderr, "cfebi-run: warning: omega = %.6g rad/s (frequency %zu): %s\n", freq[i].omega(), i, w.c_str());
+      check_warn.push_back({{"frequency_index", i}, {"omega", freq[i].omega()}, {"check", w}});
+    }
+  }
+  out["checks"] = checks;
+  out["warnings"] = check_warn;
   out["rho"] = c.rho;
   out["g"] = c.g;
   out["depth"] = std::isfinite(c.depth) ? json(c.depth) : json("infinite");

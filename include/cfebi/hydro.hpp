@@ -5,6 +5,7 @@
 /// of motion, the wave field (potential, velocity, elevation) anywhere in the fluid, and the
 /// study of several bodies over a frequency sweep.
 #include <cfebi/hydro/automatic_mesh.hpp>
+#include <cfebi/hydro/checks.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/field.hpp>

@@ -97,7 +97,7 @@ int main(int argc, char** argv)
   const std::set<std::string> keys{"omega", "wavenumber", "headings_deg", "modes", "added_mass", "damping",
                                    "excitation_re", "excitation_im", "excitation_haskind_re", "excitation_haskind_im",
                                    "motions_re", "motions_im", "symmetry", "timing", "irregular_frequency_warnings", "rho", "g",
-                                   "depth"};
+                                   "depth", "checks", "warnings"};
   std::set<std::string> present;
   for (const auto& [k, v] : r.items()) present.insert(k);
   check(present == keys, "results.json has exactly the documented keys");
@@ -120,6 +120,16 @@ int main(int argc, char** argv)
   check(r["symmetry"] == "none" || r["symmetry"] == "x" || r["symmetry"] == "y" || r["symmetry"] == "xy",
         "symmetry: none, x, y or xy");
   check(r["irregular_frequency_warnings"].is_array(), "irregular_frequency_warnings is a list");
+  {
+    bool ok = r["checks"].is_array() && r["checks"].size() == nf && r["warnings"].is_array();
+    for (std::size_t f = 0; ok && f < nf; ++f) {
+      const auto& k = r["checks"][f];
+      ok = k.is_object() && k.size() == 6 && (k["energy_relation"].is_number() || k["energy_relation"].is_null());
+      for (const char* name : {"added_mass_asymmetry", "damping_asymmetry", "haskind", "damping_eigenvalue_ratio", "irregular_distance"})
+        ok = ok && k[name].is_number();
+    }
+    check(ok, "checks: one object per frequency with the six self-checks; warnings is a list");
+  }
   check(r["rho"].is_number() && r["g"].is_number() && (r["depth"].is_number() || r["depth"] == "infinite"), "rho, g, depth");
   if (failures) return 1;
 
