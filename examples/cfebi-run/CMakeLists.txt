@@ -51,6 +51,15 @@ if(CFEBI_BUILD_TESTS)
                    "-DCHECK_ARGS=--frequencies;3;--headings;2;--bodies;1"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_threads.cmake)
   set_tests_properties(cfebi-run.threads PROPERTIES LABELS example TIMEOUT 300)
+  # An interrupted sweep (stopped after two of three frequencies) resumed with --resume: the
+  # same bits as the uninterrupted run; another case's --resume refused.
+  add_test(NAME cfebi-run.resume
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
+                   -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/hemisphere.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/resume
+                   "-DCHECK_ARGS=--frequencies;3;--headings;2;--bodies;1"
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_resume.cmake)
+  set_tests_properties(cfebi-run.resume PROPERTIES LABELS example TIMEOUT 300)
   add_test(NAME cfebi-run.mesh_file
            COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
                    -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/hemisphere.json

@@ -29,6 +29,7 @@
 //        nothing written. results.json is written last, only when every frequency succeeded.
 
 #include "case_file.hpp"
+#include "partial.hpp"
 #include "write_msh.hpp"
 
 #include <cfebi/bie/irregular_frequencies.hpp>
@@ -52,6 +53,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -91,10 +93,11 @@ struct Options {
   std::optional<int> mesh_level;
   std::optional<double> depth;
   std::optional<int> threads;
+  bool resume = false;
 };
 
 const char* usage =
-    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N]\n";
+    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N] [--resume]\n";
 
 Options parse_command_line(int argc, char** argv)
 {
@@ -108,6 +111,7 @@ Options parse_command_line(int argc, char** argv)
     if (a == "-o") o.output_dir = value();
     else if (a == "--check") o.check_only = true;
     else if (a == "--pressures") o.pressures = true;
+    else if (a == "--resume") o.resume = true;
     else if (a == "--wamit") o.wamit = true;
     else if (a == "--write-mesh") o.write_mesh = value();
     else if (a == "--mesh-level") {
@@ -550,11 +554,13 @@ std::string case_name(const std::string& path)
 /// terminal one line is rewritten (\r); otherwise one line per frequency.
 class Progress {
  public:
-  Progress(const std::vector<hydro::Frequency>& freq, std::size_t threads)
+  /// `already`: frequencies saved by an earlier run (--resume), counted as done.
+  Progress(const std::vector<hydro::Frequency>& freq, std::size_t threads, int already = 0)
       : freq_(freq), threads_(static_cast<double>(std::max<std::size_t>(1, std::min(threads, freq.size())))),
-        tty_(::isatty(::fileno(stderr)) != 0)
+        tty_(::isatty(::fileno(stderr)) != 0), done_(already), already_(already)
   {
   }
+  int done() const { return done_; }
   /// Frequency i is solved (called one at a time, in the order frequencies finish: with several
   /// threads that is not their order in the case). [done/n] counts the solved ones; the time left
   /// is the mean time per frequency times those left, shared by the threads.
@@ -564,7 +570,7 @@ class Progress {
     const int n = static_cast<int>(freq_.size()), done = ++done_;
     solved_s_ += seconds;
     const double elapsed = seconds_since(t0_);
-    const double remaining = solved_s_ / done * (n - done) / threads_;
+    const double remaining = solved_s_ / (done - already_) * (n - done) / threads_;
     std::fprintf(stderr,
                  "%scfebi-run: [%d/%d] omega = %.6g rad/s, k = %.6g 1/m: %.1f s; %.0f %% done, "
                  "elapsed %.1f s, about %.1f s left%s",
@@ -577,7 +583,7 @@ class Progress {
   const std::vector<hydro::Frequency>& freq_;
   double threads_;
   bool tty_;
-  int done_ = 0;
+  int done_ = 0, already_ = 0;
   double solved_s_ = 0;
   std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
 };
@@ -599,15 +605,16 @@ int run(const Options& opt)
   std::stringstream text;
   text << in.rdbuf();
   Case c;
+  nlohmann::json effective;  // the case as solved: the file with the command-line overrides
   try {
     c = cfebi_run::parse_case(text.str());
+    effective = nlohmann::json::parse(text.str());
     if (opt.depth || opt.mesh_level || opt.threads) {
       // re-check with the overrides (the body in the water, the boxes)
-      nlohmann::json doc = nlohmann::json::parse(text.str());
-      if (opt.depth) doc["depth"] = std::isfinite(*opt.depth) ? nlohmann::json(*opt.depth) : nlohmann::json("infinite");
-      if (opt.mesh_level) doc["mesh_level"] = *opt.mesh_level;
-      if (opt.threads) doc["threads"] = *opt.threads;
-      c = cfebi_run::parse_case(doc.dump());
+      if (opt.depth) effective["depth"] = std::isfinite(*opt.depth) ? nlohmann::json(*opt.depth) : nlohmann::json("infinite");
+      if (opt.mesh_level) effective["mesh_level"] = *opt.mesh_level;
+      if (opt.threads) effective["threads"] = *opt.threads;
+      c = cfebi_run::parse_case(effective.dump());
     }
   } catch (const CaseError& e) {
     throw CaseError(e.what());
@@ -722,13 +729,93 @@ int run(const Options& opt)
   if (!std::filesystem::is_directory(dir)) throw CaseError("command line: -o " + opt.output_dir + " is not a directory");
 
   // -- the sweep ------------------------------------------------------------------------------
+  // Each frequency is saved to DIR/partial/ as soon as it is solved (partial.hpp), then reported;
+  // --resume solves only the frequencies not saved there by an earlier run of the same case.
   std::fprintf(stderr, "cfebi-run: %d modes (%d independent), %d of %d bodies free\n", n_modes, model.modes.n_independent(),
                static_cast<int>(std::count(model.floating.begin(), model.floating.end(), 1)), nb);
-  Progress progress(freq, hydro::detail::sweep_threads(study.threads));
-  const hydro::StudyResult result = hydro::solve_study(study, model, std::ref(progress));
-  std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J; symmetry %s, %d nodes solved per irrep), sweep %.1f s\n",
-               result.timing.setup_s, result.n_nodes, result.n_jump_nodes, std::string(hydro::to_string(result.symmetry)).c_str(),
-               result.n_solved_nodes, result.timing.sweep_s);
+  // test hook (ctest cfebi-run.resume): stop without any cleanup once this many are saved
+  std::optional<int> abort_after;
+  if (const char* v = std::getenv("CFEBI_RUN_ABORT_AFTER")) abort_after = std::atoi(v);
+  nlohmann::json digest_source = effective;
+  digest_source["(pressures)"] = write_pressures;
+  const std::string digest = cfebi_run::case_digest(digest_source);
+  std::vector<std::optional<cfebi_run::SavedFrequency>> saved(freq.size());
+  try {
+    if (!opt.resume) std::filesystem::remove_all(cfebi_run::partial_dir(dir));
+    else
+      for (std::size_t i = 0; i < freq.size(); ++i) saved[i] = cfebi_run::load_frequency(dir, digest, static_cast<int>(i), freq[i].omega());
+  } catch (const std::exception& e) {
+    throw CaseError(std::string("--resume: ") + e.what());
+  }
+  hydro::Study<E> sweep = study;
+  std::vector<int> global;  // the sweep's frequency k is the case's frequency global[k]
+  sweep.frequencies.clear();
+  for (std::size_t i = 0; i < freq.size(); ++i)
+    if (!saved[i]) {
+      global.push_back(static_cast<int>(i));
+      sweep.frequencies.push_back(freq[i]);
+    }
+  if (opt.resume)
+    std::fprintf(stderr, "cfebi-run: --resume: %zu of %zu frequencies saved in %s, %zu to solve\n", freq.size() - global.size(),
+                 freq.size(), cfebi_run::partial_dir(dir).string().c_str(), global.size());
+  Progress progress(freq, hydro::detail::sweep_threads(study.threads), static_cast<int>(freq.size() - global.size()));
+  hydro::StudyResult solved;
+  if (!sweep.frequencies.empty()) {
+    solved = hydro::solve_study(sweep, model, [&](const hydro::SolvedFrequency& f) {
+      hydro::SolvedFrequency g = f;
+      g.index = global[static_cast<std::size_t>(f.index)];
+      cfebi_run::save_frequency(dir, digest, g);
+      progress(g.index, f.seconds);
+      if (abort_after && progress.done() == *abort_after) {
+        std::fprintf(stderr, "cfebi-run: CFEBI_RUN_ABORT_AFTER=%d: stopping as if killed\n", *abort_after);
+        std::_Exit(3);
+      }
+    });
+    std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J; symmetry %s, %d nodes solved per irrep), sweep %.1f s\n",
+                 solved.timing.setup_s, solved.n_nodes, solved.n_jump_nodes, std::string(hydro::to_string(solved.symmetry)).c_str(),
+                 solved.n_solved_nodes, solved.timing.sweep_s);
+  }
+  // the whole sweep: the frequencies solved now and those read back
+  hydro::StudyResult result;
+  result.modes = model.modes;
+  result.labels = model.labels;
+  result.symmetry = model.symmetry;
+  result.timing.setup_s = solved.timing.setup_s;
+  result.timing.sweep_s = solved.timing.sweep_s;
+  result.results.resize(freq.size());
+  result.motions.resize(freq.size());
+  if (write_pressures) result.pressures.resize(freq.size());
+  if (!c.field_points.empty()) result.field.resize(freq.size());
+  result.timing.frequency_s.assign(freq.size(), 0.0);
+  for (std::size_t k = 0; k < global.size(); ++k) {
+    const auto i = static_cast<std::size_t>(global[k]);
+    result.results[i] = std::move(solved.results[k]);
+    result.motions[i] = std::move(solved.motions[k]);
+    if (write_pressures) result.pressures[i] = std::move(solved.pressures[k]);
+    if (!c.field_points.empty()) result.field[i] = std::move(solved.field[k]);
+    result.timing.frequency_s[i] = solved.timing.frequency_s[k];
+  }
+  for (std::size_t i = 0; i < freq.size(); ++i) {
+    if (!saved[i]) continue;
+    cfebi_run::SavedFrequency& f = *saved[i];
+    hydro::FrequencyResult& r = result.results[i];
+    r.frequency = freq[i];
+    r.headings = study.headings;
+    r.body_ids = hydro::body_ids(model.mesh);
+    r.mode_set = model.modes;
+    r.modes = model.labels;
+    r.added_mass = std::move(f.added_mass);
+    r.damping = std::move(f.damping);
+    r.excitation = std::move(f.excitation);
+    r.excitation_haskind = std::move(f.excitation_haskind);
+    result.motions[i] = std::move(f.motions);
+    if (write_pressures != f.pressures.has_value() || c.field_points.empty() == f.field.has_value())
+      throw CaseError("--resume: " + cfebi_run::partial_file(dir, static_cast<int>(i)).string() +
+                      " does not hold the pressures or field this case asks for");
+    if (write_pressures) result.pressures[i] = std::move(*f.pressures);
+    if (!c.field_points.empty()) result.field[i] = std::move(*f.field);
+    result.timing.frequency_s[i] = f.seconds;
+  }
   const auto& results = result.results;
 
   // -- output ---------------------------------------------------------------------------------

@@ -368,11 +368,25 @@ inline std::size_t sweep_threads(int threads)
 
 }  // namespace detail
 
-/// Solves the study (see the file comment). `progress`, when given, is called after each
-/// frequency with its index and wall time, one call at a time (from the sweep's threads, in the
-/// order the frequencies finish).
+/// One solved frequency, as the sweep's callback sees it: references into the result being
+/// filled, valid during the call (pressures and field null unless the study asks for them).
+struct SolvedFrequency {
+  int index = 0;          ///< into Study::frequencies
+  double seconds = 0;     ///< its wall time
+  const FrequencyResult& result;
+  const Eigen::MatrixXcd& motions;
+  const BodyPressures* pressures = nullptr;
+  const FieldValues* field = nullptr;
+};
+
+/// Called once per solved frequency (to report progress, or to save it as soon as it is done).
+using SweepCallback = std::function<void(const SolvedFrequency&)>;
+
+/// Solves the study (see the file comment). `on_solved`, when given, is called after each
+/// frequency, one call at a time (from the sweep's threads, in the order the frequencies
+/// finish); an exception from it stops the sweep like a failed frequency.
 template <class E>
-StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std::function<void(int, double)>& progress = {})
+StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const SweepCallback& on_solved = {})
 {
   using Clock = std::chrono::steady_clock;
   auto since = [](Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); };
@@ -417,7 +431,9 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
             out.field[i] = FluidField<E>(system.mesh(), system.surface()).evaluate(r, g, s.field_points);
           out.timing.frequency_s[i] = since(t);
           const std::lock_guard lock(report);
-          if (progress) progress(static_cast<int>(i), out.timing.frequency_s[i]);
+          if (on_solved)
+            on_solved({static_cast<int>(i), out.timing.frequency_s[i], r, out.motions[i],
+                       s.pressures ? &out.pressures[i] : nullptr, s.field_points.empty() ? nullptr : &out.field[i]});
         } catch (...) {
           const std::lock_guard lock(report);
           if (!failure) failure = std::current_exception();
@@ -474,9 +490,9 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const std
 
 /// prepare_study and solve_study in one call.
 template <class E>
-StudyResult solve_study(const Study<E>& s, const std::function<void(int, double)>& progress = {})
+StudyResult solve_study(const Study<E>& s, const SweepCallback& on_solved = {})
 {
-  return solve_study(s, prepare_study(s), progress);
+  return solve_study(s, prepare_study(s), on_solved);
 }
 
 }  // namespace cfebi::hydro
