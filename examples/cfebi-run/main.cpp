@@ -717,12 +717,28 @@ int run(const Options& opt)
     return 0;
   }
 
+  // -- what an earlier run saved (--resume), read and checked before the output is touched
+  // test hook (ctest cfebi-run.resume): stop without any cleanup once this many are saved
+  std::optional<int> abort_after;
+  if (const char* v = std::getenv("CFEBI_RUN_ABORT_AFTER")) abort_after = std::atoi(v);
+  nlohmann::json digest_source = effective;
+  digest_source["(pressures)"] = write_pressures;
+  const std::string digest = cfebi_run::case_digest(digest_source);
+  std::vector<std::optional<cfebi_run::SavedFrequency>> saved(freq.size());
+  try {
+    if (opt.resume)
+      for (std::size_t i = 0; i < freq.size(); ++i)
+        saved[i] = cfebi_run::load_frequency(opt.output_dir, digest, static_cast<int>(i), freq[i].omega());
+  } catch (const std::exception& e) {
+    throw CaseError(std::string("--resume: ") + e.what());
+  }
   // -- the output directory, before the sweep: a run that solves leaves no results.json of an
   //    earlier run behind unless it succeeds (it is written again at the end)
   const std::filesystem::path dir(opt.output_dir);
   try {
     std::filesystem::create_directories(dir);
     std::filesystem::remove(dir / "results.json");
+    if (!opt.resume) std::filesystem::remove_all(cfebi_run::partial_dir(dir));
   } catch (const std::filesystem::filesystem_error& e) {
     throw CaseError("command line: -o " + opt.output_dir + ": " + e.what());
   }
@@ -733,20 +749,6 @@ int run(const Options& opt)
   // --resume solves only the frequencies not saved there by an earlier run of the same case.
   std::fprintf(stderr, "cfebi-run: %d modes (%d independent), %d of %d bodies free\n", n_modes, model.modes.n_independent(),
                static_cast<int>(std::count(model.floating.begin(), model.floating.end(), 1)), nb);
-  // test hook (ctest cfebi-run.resume): stop without any cleanup once this many are saved
-  std::optional<int> abort_after;
-  if (const char* v = std::getenv("CFEBI_RUN_ABORT_AFTER")) abort_after = std::atoi(v);
-  nlohmann::json digest_source = effective;
-  digest_source["(pressures)"] = write_pressures;
-  const std::string digest = cfebi_run::case_digest(digest_source);
-  std::vector<std::optional<cfebi_run::SavedFrequency>> saved(freq.size());
-  try {
-    if (!opt.resume) std::filesystem::remove_all(cfebi_run::partial_dir(dir));
-    else
-      for (std::size_t i = 0; i < freq.size(); ++i) saved[i] = cfebi_run::load_frequency(dir, digest, static_cast<int>(i), freq[i].omega());
-  } catch (const std::exception& e) {
-    throw CaseError(std::string("--resume: ") + e.what());
-  }
   hydro::Study<E> sweep = study;
   std::vector<int> global;  // the sweep's frequency k is the case's frequency global[k]
   sweep.frequencies.clear();

@@ -1,7 +1,8 @@
 # An interrupted sweep resumed: the case run whole; the same case stopped (as if killed: no
 # cleanup, CFEBI_RUN_ABORT_AFTER) once two frequencies are saved, then continued with --resume;
 # the resumed results.json equals the whole run's bit for bit (--same-as 0) and so do its CSV
-# tables. A --resume of another case (another mesh level) is refused, naming the file.
+# tables. A --resume of another case (another mesh level) is refused, naming the file, before
+# the output folder is touched.
 # -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DCHECK_ARGS=the checker's counts
 file(REMOVE_RECURSE "${OUT}")
 set(common "${CASE}" --threads 1 --pressures)
@@ -41,4 +42,7 @@ endforeach()
 execute_process(COMMAND "${RUNNER}" ${common} -o "${OUT}/resumed" --resume --mesh-level 2 RESULT_VARIABLE rc ERROR_VARIABLE err)
 if(NOT rc EQUAL 2 OR NOT err MATCHES "--resume: .*frequency-0\\.json: belongs to another case")
   message(FATAL_ERROR "a resume of another case was not refused (exit ${rc}):\n${err}")
+endif()
+if(NOT EXISTS "${OUT}/resumed/results.json")
+  message(FATAL_ERROR "the refused resume touched the output folder (results.json is gone)")
 endif()
