@@ -43,14 +43,24 @@ if(CFEBI_BUILD_TESTS)
                    "-DCHECK_ARGS=--frequencies;1;--headings;2;--bodies;2;--modes;14"
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_symmetry.cmake)
   set_tests_properties(cfebi-run.symmetry PROPERTIES LABELS example TIMEOUT 300)
-  # Threads: the hemisphere sample (3 frequencies) on 1 and 3 threads, the same bits.
-  add_test(NAME cfebi-run.threads
-           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
-                   -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/hemisphere.json
-                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/threads
-                   "-DCHECK_ARGS=--frequencies;3;--headings;2;--bodies;1"
-                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_threads.cmake)
-  set_tests_properties(cfebi-run.threads PROPERTIES LABELS example TIMEOUT 300)
+  # Threads: the hemisphere sample (3 frequencies) on 1 and 3 threads; the frontal factors out of
+  # core (--memory-limit-gb) against in memory: the same bits.
+  foreach(variant IN ITEMS threads memory_limit)
+    if(variant STREQUAL "threads")
+      set(args_a "--threads;1")
+      set(args_b "--threads;3")
+    else()
+      set(args_a "--threads;1")
+      set(args_b "--threads;1;--memory-limit-gb;0.05")
+    endif()
+    add_test(NAME cfebi-run.${variant}
+             COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
+                     -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/hemisphere.json
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/${variant} "-DARGS_A=${args_a}" "-DARGS_B=${args_b}"
+                     "-DCHECK_ARGS=--frequencies;3;--headings;2;--bodies;1"
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_same_bits.cmake)
+    set_tests_properties(cfebi-run.${variant} PROPERTIES LABELS example TIMEOUT 300)
+  endforeach()
   # An interrupted sweep (stopped after two of three frequencies) resumed with --resume: the
   # same bits as the uninterrupted run; another case's --resume refused.
   add_test(NAME cfebi-run.resume

@@ -98,6 +98,9 @@ struct Case {
   std::string symmetry = "auto";
   /// "threads": the sweep's threads (0, the default: one per core; hydro::Study::threads)
   int threads = 0;
+  /// "memory_limit_gb": the frontal factors out of core with at most this much front in memory
+  /// (hydro::Study::factor_memory_cap); absent: in memory
+  std::optional<double> memory_limit_gb;
 };
 
 namespace detail {
@@ -685,8 +688,12 @@ inline Case parse_case(const std::string& text)
       Reader::fail("symmetry", "unknown value " + quote(c.symmetry) + " (auto, none, x, y or xy)");
   }
   if (top.has("threads")) c.threads = Reader::as_integer(top.raw("threads"), "threads", 0, 4096);
+  if (top.has("memory_limit_gb")) {
+    c.memory_limit_gb = top.positive("memory_limit_gb");
+    if (*c.memory_limit_gb > 1e6) Reader::fail("memory_limit_gb", "must be at most 1e6 (got " + num(*c.memory_limit_gb) + ")");
+  }
   top.finish("top-level keys: rho, g, depth, bodies, mesh_level, frequencies, headings_deg, output, combined_modes, couplings, "
-             "symmetry, threads");
+             "symmetry, threads, memory_limit_gb");
 
   // -- checks that need several keys: the body in the water, the box around the body ----------
   for (const BodySpec& b : c.bodies) {

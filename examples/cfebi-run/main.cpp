@@ -13,6 +13,9 @@
 //                                          io/wamit.hpp, docs/case-file.md "WAMIT-format output")
 //        cfebi-run CASE.json -o DIR --threads N  the sweep on N threads (as "threads": N; default 0:
 //                                          one per core; results are the same bits for any N)
+//        cfebi-run CASE.json -o DIR --memory-limit-gb G   the frontal factors out of core, at most
+//                                          G GiB of front in memory (as "memory_limit_gb"; same bits)
+//        cfebi-run CASE.json -o DIR --resume   continue an interrupted sweep from DIR/partial/
 //
 // What:  the case runner of cfebi. A JSON case file (docs/case-file.md) names the water (ρ, g,
 //        depth), the bodies (canonical shapes or gmsh meshes), the mesh level, the frequencies and
@@ -93,11 +96,12 @@ struct Options {
   std::optional<int> mesh_level;
   std::optional<double> depth;
   std::optional<int> threads;
+  std::optional<double> memory_limit_gb;
   bool resume = false;
 };
 
 const char* usage =
-    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N] [--resume]\n";
+    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N] [--memory-limit-gb G] [--resume]\n";
 
 Options parse_command_line(int argc, char** argv)
 {
@@ -137,6 +141,18 @@ Options parse_command_line(int argc, char** argv)
       if (used != v.size() || t < 0 || t > 4096)
         throw CaseError("command line: --threads " + v + ": must be 0 (one per core) to 4096");
       o.threads = t;
+    } else if (a == "--memory-limit-gb") {
+      const std::string v = value();
+      std::size_t used = 0;
+      double g = 0;
+      try {
+        g = std::stod(v, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      if (used != v.size() || !(g > 0) || !(g <= 1e6))
+        throw CaseError("command line: --memory-limit-gb " + v + ": must be a positive number of GiB (at most 1e6)");
+      o.memory_limit_gb = g;
     } else if (a == "--depth") {
       const std::string v = value();
       if (v == "inf" || v == "infinite") o.depth = cfebi_run::infinite_depth;
@@ -467,6 +483,7 @@ hydro::Study<E> make_study(const Case& c, const std::vector<BodyPlan>& plans, co
   }
   s.pressures = pressures;
   s.threads = c.threads;
+  if (c.memory_limit_gb) s.factor_memory_cap = static_cast<std::size_t>(*c.memory_limit_gb * 1073741824.0);
   s.symmetry = c.symmetry == "none" ? hydro::SymmetryChoice::none
                : c.symmetry == "x"  ? hydro::SymmetryChoice::x
                : c.symmetry == "y"  ? hydro::SymmetryChoice::y
@@ -609,11 +626,12 @@ int run(const Options& opt)
   try {
     c = cfebi_run::parse_case(text.str());
     effective = nlohmann::json::parse(text.str());
-    if (opt.depth || opt.mesh_level || opt.threads) {
+    if (opt.depth || opt.mesh_level || opt.threads || opt.memory_limit_gb) {
       // re-check with the overrides (the body in the water, the boxes)
       if (opt.depth) effective["depth"] = std::isfinite(*opt.depth) ? nlohmann::json(*opt.depth) : nlohmann::json("infinite");
       if (opt.mesh_level) effective["mesh_level"] = *opt.mesh_level;
       if (opt.threads) effective["threads"] = *opt.threads;
+      if (opt.memory_limit_gb) effective["memory_limit_gb"] = *opt.memory_limit_gb;
       c = cfebi_run::parse_case(effective.dump());
     }
   } catch (const CaseError& e) {
@@ -763,16 +781,24 @@ int run(const Options& opt)
   Progress progress(freq, hydro::detail::sweep_threads(study.threads), static_cast<int>(freq.size() - global.size()));
   hydro::StudyResult solved;
   if (!sweep.frequencies.empty()) {
-    solved = hydro::solve_study(sweep, model, [&](const hydro::SolvedFrequency& f) {
-      hydro::SolvedFrequency g = f;
-      g.index = global[static_cast<std::size_t>(f.index)];
-      cfebi_run::save_frequency(dir, digest, g);
-      progress(g.index, f.seconds);
-      if (abort_after && progress.done() == *abort_after) {
-        std::fprintf(stderr, "cfebi-run: CFEBI_RUN_ABORT_AFTER=%d: stopping as if killed\n", *abort_after);
-        std::_Exit(3);
-      }
-    });
+    try {
+      solved = hydro::solve_study(sweep, model, [&](const hydro::SolvedFrequency& f) {
+        hydro::SolvedFrequency g = f;
+        g.index = global[static_cast<std::size_t>(f.index)];
+        cfebi_run::save_frequency(dir, digest, g);
+        progress(g.index, f.seconds);
+        if (abort_after && progress.done() == *abort_after) {
+          std::fprintf(stderr, "cfebi-run: CFEBI_RUN_ABORT_AFTER=%d: stopping as if killed\n", *abort_after);
+          std::_Exit(3);
+        }
+      });
+    } catch (const cfebi::invalid_argument& e) {
+      // the one input checked only once the frontal solver knows its front: the memory limit
+      const std::string what = e.what();
+      const auto at = what.find("memory cap ");
+      if (at == std::string::npos) throw;
+      throw CaseError("memory_limit_gb: " + what.substr(at) + " (give a larger limit)");
+    }
     std::fprintf(stderr, "cfebi-run: setup %.1f s (%d nodes, %d on S_J; symmetry %s, %d nodes solved per irrep), sweep %.1f s\n",
                  solved.timing.setup_s, solved.n_nodes, solved.n_jump_nodes, std::string(hydro::to_string(solved.symmetry)).c_str(),
                  solved.n_solved_nodes, solved.timing.sweep_s);

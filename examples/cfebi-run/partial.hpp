@@ -29,10 +29,11 @@
 namespace cfebi_run {
 
 /// FNV-1a (64 bit) of the case as solved — the case file's JSON with the command-line overrides
-/// applied and "threads" removed (results do not depend on it) — in hex.
+/// applied and "threads", "memory_limit_gb" removed (results do not depend on them) — in hex.
 inline std::string case_digest(nlohmann::json effective_case)
 {
   effective_case.erase("threads");
+  effective_case.erase("memory_limit_gb");
   const std::string text = effective_case.dump();
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char ch : text) {

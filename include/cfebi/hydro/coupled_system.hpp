@@ -56,6 +56,7 @@
 #include <complex>
 #include <concepts>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace cfebi::hydro {
@@ -110,8 +111,9 @@ class FrontalCondensation {
 
   /// `jump_nodes` are the mesh nodes of the S_J potential unknowns (in surface order),
   /// `dirichlet` the mesh nodes held at φ = 0 (sorted or not; may be empty).
+  /// `memory_cap` > 0: the factors go out of core (solver::FrontalOptions::memory_cap).
   FrontalCondensation(const mesh::Mesh<E>& mesh, const Eigen::SparseMatrix<double>& surface_mass,
-                      const std::vector<int>& jump_nodes, const std::vector<int>& dirichlet)
+                      const std::vector<int>& jump_nodes, const std::vector<int>& dirichlet, std::size_t memory_cap = 0)
   {
     const auto t0 = Clock::now();
     const int n = mesh.n_nodes();
@@ -134,7 +136,9 @@ class FrontalCondensation {
     solver::OrderingOptions oo;
     oo.retained_last = true;
     std::vector<int> order = solver::order_elements(topology, retained, oo);
-    solver_ = std::make_unique<solver::FrontalSolver<double>>(std::move(topology));
+    solver::FrontalOptions fo;
+    fo.memory_cap = memory_cap;
+    solver_ = std::make_unique<solver::FrontalSolver<double>>(std::move(topology), fo);
     solver_->set_retained(retained);
     solver_->set_element_order(std::move(order));
     // K_s on the eliminated nodes is symmetric positive definite (each part of V1 touches R),
@@ -324,9 +328,11 @@ class CoupledSystem {
   /// (bie::singular_model(g) of any of them: it does not depend on the frequency). With the
   /// frontal strategy the real condensation of K_s happens here, once. The mesh must cover the
   /// whole fluid region: faces tagged symmetry_x / symmetry_y are refused (SymmetricCoupledSystem).
+  /// `factor_memory_cap` > 0 keeps the frontal factors out of core, at most that many bytes of
+  /// front in memory (solver::FrontalOptions::memory_cap; the same results, bit for bit).
   CoupledSystem(const mesh::Mesh<E>& mesh, const bie::SingularModel& model,
-                SolveStrategy strategy = SolveStrategy::frontal)
-      : CoupledSystem(mesh, bie::extract_surface(checked(mesh)), model, strategy)
+                SolveStrategy strategy = SolveStrategy::frontal, std::size_t factor_memory_cap = 0)
+      : CoupledSystem(mesh, bie::extract_surface(checked(mesh)), model, strategy, factor_memory_cap)
   {
   }
 
@@ -334,13 +340,14 @@ class CoupledSystem {
   /// of `mesh`): e.g. the mirror completion of a fundamental surface, whose collocation set is
   /// mirror-symmetric (symmetry::mirror_complete).
   CoupledSystem(const mesh::Mesh<E>& mesh, bie::BoundarySurface<Face> surface, const bie::SingularModel& model,
-                SolveStrategy strategy = SolveStrategy::frontal)
+                SolveStrategy strategy = SolveStrategy::frontal, std::size_t factor_memory_cap = 0)
       : mesh_(checked(mesh)),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(mesh)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(mesh, mesh::BoundaryKind::free_surface)),
         surface_(std::move(surface)),
         static_(bie::static_operators(surface_, model)),
         strategy_(strategy),
+        factor_memory_cap_(factor_memory_cap),
         stage_(std::make_shared<Stage>())
   {
     for (int j = 0; j < surface_.n_potential(); ++j)
@@ -465,7 +472,8 @@ class CoupledSystem {
   const Condensation& frontal_stage() const
   {
     std::call_once(stage_->once, [this] {
-      stage_->condensation = std::make_unique<Condensation>(mesh_, surface_mass_, surface_.mesh_node, std::vector<int>{});
+      stage_->condensation =
+          std::make_unique<Condensation>(mesh_, surface_mass_, surface_.mesh_node, std::vector<int>{}, factor_memory_cap_);
     });
     return *stage_->condensation;
   }
@@ -476,6 +484,7 @@ class CoupledSystem {
   bie::BoundarySurface<Face> surface_;
   bie::StaticOperators<Face> static_;
   SolveStrategy strategy_;
+  std::size_t factor_memory_cap_ = 0;
   std::shared_ptr<Stage> stage_;  // shared by copies: the condensation is of the geometry
 };
 

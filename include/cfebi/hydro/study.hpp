@@ -128,6 +128,10 @@ struct Study {
   /// Threads of the sweep over frequencies (0: std::thread::hardware_concurrency()). Each thread
   /// solves whole frequencies on the shared, read-only setup; results do not depend on it.
   int threads = 0;
+  /// > 0: the frontal factors of the setup are kept out of core (a scratch file in the system's
+  /// temporary folder, removed afterwards) with at most this many bytes of front in memory
+  /// (solver::FrontalOptions::memory_cap); the results are the same bits. 0: in memory.
+  std::size_t factor_memory_cap = 0;
 };
 
 struct StudyTiming {
@@ -455,7 +459,7 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const Swe
   auto with_group = [&]<class Green, class G>(std::type_identity<Green> green_type, std::type_identity<G>) {
     const bie::SingularModel sm = bie::singular_model(make_green<Green>(s.frequencies.front()));
     if constexpr (G::order == 1) {
-      const CoupledSystem<E> system(combined, sm);
+      const CoupledSystem<E> system(combined, sm, SolveStrategy::frontal, s.factor_memory_cap);
       out.n_solved_nodes = combined.n_nodes();
       sweep(green_type, system);
     } else {
@@ -463,11 +467,11 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const Swe
       const auto [bodies, boxes] = symmetry::mesh_permutations<G>(combined);
       out.n_solved_nodes = fundamental.n_nodes();
       if (model.symmetry != SymmetryChoice::none) {
-        const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies, SolveStrategy::frontal, boxes);
+        const SymmetricCoupledSystem<E, G> system(fundamental, sm, bodies, SolveStrategy::frontal, boxes, s.factor_memory_cap);
         sweep(green_type, system);
       } else {
         const auto problem = mirror_completed_problem<G>(fundamental, bodies, boxes);
-        const CoupledSystem<E> system(problem.mesh(), problem.surface(), sm);
+        const CoupledSystem<E> system(problem.mesh(), problem.surface(), sm, SolveStrategy::frontal, s.factor_memory_cap);
         out.n_solved_nodes = problem.mesh().n_nodes();
         sweep(green_type, system);
       }

@@ -43,6 +43,7 @@
 #include <cmath>
 #include <complex>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace cfebi::hydro {
@@ -101,17 +102,19 @@ class SymmetricCoupledSystem {
 
   /// `fundamental`: the mesh of the fundamental domain; `bodies`: π_g on the body ids for mirror
   /// twins (empty: every body is mapped onto itself, i.e. lies on the mirrors); `boxes`: π_g on
-  /// the box ids (empty: as `bodies`, box b holding body b).
+  /// the box ids (empty: as `bodies`, box b holding body b); `factor_memory_cap` > 0: the frontal
+  /// factors out of core (as CoupledSystem's).
   SymmetricCoupledSystem(const mesh::Mesh<E>& fundamental, const bie::SingularModel& model,
                          const symmetry::BodyPermutation<G>& bodies = {}, SolveStrategy strategy = SolveStrategy::frontal,
-                         const symmetry::BodyPermutation<G>& boxes = {})
+                         const symmetry::BodyPermutation<G>& boxes = {}, std::size_t factor_memory_cap = 0)
       : fundamental_(fundamental),
         fundamental_surface_(bie::extract_surface(fundamental)),
         problem_(mirror_completed_problem<G>(fundamental, fundamental_surface_, bodies, boxes)),
         stiffness_(fem::assemble_stiffness<E, VolumeRule>(fundamental)),
         surface_mass_(fem::assemble_face_mass<E, FaceRule>(fundamental, mesh::BoundaryKind::free_surface)),
         static_(bie::symmetrized_static_operators<G>(fundamental_surface_, model)),
-        strategy_(strategy)
+        strategy_(strategy),
+        factor_memory_cap_(factor_memory_cap)
   {
     const auto& s = problem_.completion.surface;
     flux_origin_.assign(static_cast<std::size_t>(s.n_flux()), {-1, -1});
@@ -255,7 +258,8 @@ class SymmetricCoupledSystem {
   {
     Stage& s = *irreps_[static_cast<std::size_t>(chi)].stage;
     std::call_once(s.once, [&] {
-      s.condensation = std::make_unique<Condensation>(fundamental_, surface_mass_, fundamental_surface_.mesh_node, s.dirichlet);
+      s.condensation = std::make_unique<Condensation>(fundamental_, surface_mass_, fundamental_surface_.mesh_node, s.dirichlet,
+                                                      factor_memory_cap_);
     });
     return *s.condensation;
   }
@@ -268,6 +272,7 @@ class SymmetricCoupledSystem {
   bie::SymmetrizedStaticOperators<G, Face> static_;
   std::vector<std::pair<int, int>> flux_origin_;  // full flux unknown → (g, fundamental unknown)
   SolveStrategy strategy_;
+  std::size_t factor_memory_cap_ = 0;
   std::array<Irrep, static_cast<std::size_t>(G::order)> irreps_;
 };
 
