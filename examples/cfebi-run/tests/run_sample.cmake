@@ -1,5 +1,5 @@
 # Runs cfebi-run on a sample case and checks its results.json with check_results.
-# -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DDATA=tests/data -DSAMPLE=hemisphere|truncated_cylinder|modes
+# -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DDATA=tests/data -DSAMPLE=hemisphere|truncated_cylinder|modes|box_cylinder
 # The hemisphere is run with --pressures (pressures.csv is checked to integrate to X and
 # ω²A + iωB); the truncated cylinder without it (no pressures.csv must be written).
 file(REMOVE_RECURSE "${OUT}")
@@ -31,6 +31,10 @@ elseif(SAMPLE STREQUAL "modes")
   # (mode 13), a spring between the bodies' sways
   set(args --frequencies 1 --headings 2 --bodies 2 --modes 14 --symmetric 1e-3 --haskind 0.01
            --combination 13 1 7 1 -1)
+elseif(SAMPLE STREQUAL "box_cylinder")
+  # van Oortmerssen's box and cylinder (examples/09-box-cylinder): two free bodies, 12 modes;
+  # reciprocity across the bodies and Haskind against direct (measured 3.9e-6 and 3.2e-6)
+  set(args --frequencies 2 --headings 1 --bodies 2 --symmetric 1e-4 --haskind 1e-4)
 else()
   if(EXISTS "${OUT}/pressures.csv")
     message(FATAL_ERROR "cfebi-run wrote ${OUT}/pressures.csv without --pressures")
