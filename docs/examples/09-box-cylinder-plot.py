@@ -2,7 +2,11 @@
 """The figures of docs/examples/09-box-cylinder.md from the CSV of example 09.
 
     build/examples/09-box-cylinder/09-box-cylinder --level 2 --csv-file level2.csv > level2.txt
-    /usr/bin/python3 docs/examples/09-box-cylinder-plot.py level2.csv --resonance=4.25
+    build/examples/09-box-cylinder/09-box-cylinder --level 2 --no-enclosing --omegas 2 --headings 1 \
+        --response-omegas 4.40,4.42,...,4.70 --refine 0 --csv-file dense.csv    # the peaks, densely
+    /usr/bin/python3 docs/examples/09-box-cylinder-plot.py level2.csv dense.csv --resonance=4.233
+
+(the CSVs are merged: the responses of both are drawn, the coefficients of the first's layouts)
 
 writes, beside this script,
   09-box-cylinder-coefficients.png  the paper's Fig 16 kind: non-dimensional added mass and damping
@@ -31,10 +35,10 @@ NAMES = {0: "cylinder surge", 2: "cylinder heave", 4: "cylinder pitch",
 CROSS = [(0, 6), (2, 8), (0, 8), (6, 10)]  # cross-body and one box surge-pitch coupling
 
 
-def read(path):
+def read(paths):
     out = {}
-    with open(path) as f:
-        for r in csv.DictReader(f):
+    for path in paths:
+        for r in csv.DictReader(open(path)):
             key = (r["layout"], r["quantity"], int(r["mode_i"]), int(r["mode_j"]), float(r["heading_deg"]))
             out.setdefault(key, []).append((float(r["omega"]), complex(float(r["nondim_re"]), float(r["nondim_im"]))))
     for v in out.values():
@@ -50,7 +54,7 @@ def series(data, layout, q, i, j=-1, h=-1.0, part=lambda z: z.real):
 def main():
     args = [a for a in sys.argv[1:] if not a.startswith("--")]
     resonance = [float(a.split("=")[1]) for a in sys.argv[1:] if a.startswith("--resonance=")]
-    data = read(args[0])
+    data = read(args)
 
     fig, ax = plt.subplots(2, 2, figsize=(10, 7), sharex=True)
     for col, q in enumerate(["A", "B"]):

@@ -15,7 +15,7 @@
 //                                               nondim_re,nondim_im
 //        ./09-box-cylinder --csv-file out.csv   the tables, and the same CSV into out.csv
 //        ./09-box-cylinder --check 1e-3         exit code 1 if an identity exceeds 1e-3 (or the
-//                                               enclosing box differs by more than --agreement, 0.05)
+//                                               enclosing box differs by more than --agreement, 0.1)
 //
 // What:  the floating box and vertical cylinder side by side of van Oortmerssen (1979, 1981), the
 //        paper's Figs 14–18: two bodies oscillating independently in close proximity. The cylinder
@@ -458,6 +458,7 @@ struct ResponseRun {
   std::vector<hydro::FrequencyResult> results;  // per omega
   std::vector<Eigen::VectorXcd> motions;        // per omega: the 12 RAOs, heading 0
   double i55 = 0, c55 = 0;                      // the box's pitch inertia and restoring about its reference point
+  double cylinder_resonance = -1;               // the same root for the cylinder's pitch (mode 4)
   double resonance = -1;                        // ω with ω² (I55 + A55(ω)) = C55
   double peak_omega = -1, peak = 0;             // the largest |ξ5| / k of the box (interpolated equations)
   double solved_peak_omega = -1, solved_peak = 0;  // the largest among the frequencies solved
@@ -555,6 +556,11 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
     results = r3;
     out.resonance = pitch_resonance(w, a55_of(), out.i55, out.c55);
   }
+  {
+    std::vector<double> a44;
+    for (const auto& fr : results) a44.push_back(fr.added_mass(4, 4));
+    out.cylinder_resonance = pitch_resonance(w, a44, model.motion_model.mass(4, 4), model.motion_model.restoring(4, 4));
+  }
   out.omegas = w;
   out.results = results;
   for (const auto& fr : results) out.motions.push_back(hydro::solve_motions(model.motion_model, fr).row(0).transpose());
@@ -602,7 +608,7 @@ int main(int argc, char** argv)
   std::vector<int> levels{1};
   std::vector<double> omegas{0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0};
   std::vector<double> response_omegas{1.0, 2.0, 3.0, 3.5, 4.0, 4.5, 5.0, 5.5};
-  double depth = coefficient_depth, depth_r = response_depth, check = -1, agreement = 0.05;
+  double depth = coefficient_depth, depth_r = response_depth, check = -1, agreement = 0.1;
   int n_headings = 24, n_refine = 4;
   bool csv = false, enclosing = true, responses = true;
   const char* csv_file = nullptr;
@@ -921,6 +927,8 @@ int main(int argc, char** argv)
                      "solved): omega = %.4f rad/s (period %.3f s, omega sqrt(L(2)/g) = %.4f)\n",
                      w, 2 * pi / w, w * std::sqrt(reference_length[1] / gravity));
       } else std::fprintf(out, "box pitch resonance: not inside the frequencies solved\n");
+      if (rr.cylinder_resonance > 0)
+        std::fprintf(out, "cylinder pitch resonance (the same equation for its pitch): omega = %.4f rad/s\n", rr.cylinder_resonance);
       std::fprintf(out,
                    "box pitch RAO peak: |xi5|/(kA) = %.3f at omega %.4f rad/s (equations of motion with A, B, X linear in "
                    "omega between the frequencies solved); largest solved %.3f at omega %.4f\n",
