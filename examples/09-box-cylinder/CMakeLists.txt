@@ -3,7 +3,8 @@
 # symmetric over all 12 modes, Haskind against direct, the energy relation, the mesh's C33; measured
 # largest 1.6e-3, the enclosing box's B symmetry, 3.2e-5 for the separate boxes) or if the enclosing
 # box differs from the separate boxes by more than 0.2 (measured 0.149: B box surge-box heave,
-# 1 % of the largest B; 4.4e-2 at level 2, 1.8e-2 at level 3). Measured 10.7 s of processor time.
+# 1 % of the largest B; 4.4e-2 at level 2, 1.8e-2 at level 3). Measured 11.1 s of processor time
+# (32 s wall on the loaded 2-core machine), 236 MB.
 cfebi_add_example(09-box-cylinder SOURCES main.cpp
                   TEST_ARGS --level 1 --omegas 2 --headings 8 --response-omegas 3.5,4.5 --refine 0
                             --check 1e-2 --agreement 0.2)

@@ -459,6 +459,7 @@ struct ResponseRun {
   std::vector<Eigen::VectorXcd> motions;        // per omega: the 12 RAOs, heading 0
   double i55 = 0, c55 = 0;                      // the box's pitch inertia and restoring about its reference point
   double cylinder_resonance = -1;               // the same root for the cylinder's pitch (mode 4)
+  double surge_pitch_resonance = -1;            // the box's surge-pitch pair with surge free (no restoring)
   double resonance = -1;                        // ω with ω² (I55 + A55(ω)) = C55
   double peak_omega = -1, peak = 0;             // the largest |ξ5| / k of the box (interpolated equations)
   double solved_peak_omega = -1, solved_peak = 0;  // the largest among the frequencies solved
@@ -560,6 +561,18 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
     std::vector<double> a44;
     for (const auto& fr : results) a44.push_back(fr.added_mass(4, 4));
     out.cylinder_resonance = pitch_resonance(w, a44, model.motion_model.mass(4, 4), model.motion_model.restoring(4, 4));
+  }
+  // with surge free (C11 = 0) the box's surge-pitch pair resonates where
+  // ω² [(M11 + A11)(M55 + A55) − (M15 + A15)²] = C55 (M11 + A11): pitch about a point near G
+  {
+    const hydro::MotionModel& mm = model.motion_model;
+    constexpr int su = 6, pi5 = box_pitch;
+    std::vector<double> effective;  // (M55 + A55) − (M15 + A15)² / (M11 + A11), as an "A55" over I55 = 0
+    for (const auto& fr : results) {
+      const double m11 = mm.mass(su, su) + fr.added_mass(su, su), m15 = mm.mass(su, pi5) + fr.added_mass(su, pi5);
+      effective.push_back(mm.mass(pi5, pi5) + fr.added_mass(pi5, pi5) - m15 * m15 / m11);
+    }
+    out.surge_pitch_resonance = pitch_resonance(w, effective, 0.0, mm.restoring(pi5, pi5));
   }
   out.omegas = w;
   out.results = results;
@@ -927,6 +940,11 @@ int main(int argc, char** argv)
                      "solved): omega = %.4f rad/s (period %.3f s, omega sqrt(L(2)/g) = %.4f)\n",
                      w, 2 * pi / w, w * std::sqrt(reference_length[1] / gravity));
       } else std::fprintf(out, "box pitch resonance: not inside the frequencies solved\n");
+      if (rr.surge_pitch_resonance > 0)
+        std::fprintf(out,
+                     "box surge-pitch resonance with surge free (omega^2 [(M11 + A11)(M55 + A55) - (M15 + A15)^2] = C55 "
+                     "(M11 + A11)): omega = %.4f rad/s\n",
+                     rr.surge_pitch_resonance);
       if (rr.cylinder_resonance > 0)
         std::fprintf(out, "cylinder pitch resonance (the same equation for its pitch): omega = %.4f rad/s\n", rr.cylinder_resonance);
       std::fprintf(out,
