@@ -4,7 +4,7 @@
     build/examples/09-box-cylinder/09-box-cylinder --level 2 --csv-file level2.csv > level2.txt
     build/examples/09-box-cylinder/09-box-cylinder --level 2 --no-enclosing --omegas 2 --headings 1 \
         --response-omegas 4.40,4.42,...,4.70 --refine 0 --csv-file dense.csv    # the peaks, densely
-    /usr/bin/python3 docs/examples/09-box-cylinder-plot.py level2.csv dense.csv --resonance=4.233
+    /usr/bin/python3 docs/examples/09-box-cylinder-plot.py level2.csv dense.csv --resonance=4.2327 --resonance=4.5936
 
 (the CSVs are merged: the responses of both are drawn, the coefficients of the first's layouts)
 
@@ -16,7 +16,8 @@ writes, beside this script,
   09-box-cylinder-forces.png        Fig 17 kind: |X| (non-dimensional) of the six modes, heading 0,
                                     direct (lines) and Haskind (crosses)
   09-box-cylinder-responses.png     Fig 18 kind: the six RAOs in 1 m of water, translations |xi|/A,
-                                    pitch |xi|/(kA); the box's pitch resonance dashed (--resonance)
+                                    pitch |xi|/(kA); the box's pitch roots dashed (--resonance, repeated:
+                                    surge held, surge free)
 Modes: 0 cylinder surge, 2 cylinder heave, 4 cylinder pitch, 6 box surge, 8 box heave, 10 box pitch.
 """
 import csv
@@ -110,7 +111,7 @@ def main():
         a.set_ylabel("|xi|/(kA)" if i % 6 == 4 else "|xi|/A")
     for a in ax[1]:
         a.set_xlabel("omega (rad/s)")
-    fig.suptitle("Free responses in 1 m of water, heading 0; dashed: the box's pitch resonance")
+    fig.suptitle("Free responses in 1 m of water, heading 0; dashed: the box's pitch roots (surge held, surge free)")
     fig.tight_layout()
     fig.savefig(os.path.join(HERE, "09-box-cylinder-responses.png"), dpi=100)
 
