@@ -1,29 +1,37 @@
-// Run:   ./09-box-cylinder                      level 1: coefficients in 2.2 m of water at 8 frequencies,
-//                                               the enclosing-box comparison, responses in 1 m of water
-//        ./09-box-cylinder --levels 1,2,3       the convergence table: the same frequencies at each level
+// Run:   ./09-box-cylinder                      level 1: coefficients in 2.2 m of water at 8
+// frequencies,
+//                                               the enclosing-box comparison, responses in 1 m of
+//                                               water
+//        ./09-box-cylinder --levels 1,2,3       the convergence table: the same frequencies at each
+//        level
 //        ./09-box-cylinder --omegas 1,2,4       other frequencies of the coefficients (rad/s)
 //        ./09-box-cylinder --response-omegas 2,3,4   other frequencies of the responses (rad/s)
-//        ./09-box-cylinder --depth 3            other water depth of the coefficients (m; inf: deep)
+//        ./09-box-cylinder --depth 3            other water depth of the coefficients (m; inf:
+//        deep)
 //        ./09-box-cylinder --response-depth 1.5 other water depth of the responses (m)
-//        ./09-box-cylinder --headings 24        equally spaced headings of the coefficients (1: head
+//        ./09-box-cylinder --headings 24        equally spaced headings of the coefficients (1:
+//        head
 //                                               seas only; the energy relation needs ≥ 8)
-//        ./09-box-cylinder --symmetry none      solve the whole mesh (default auto: the plane y = 0)
+//        ./09-box-cylinder --symmetry none      solve the whole mesh (default auto: the plane y =
+//        0)
 //        ./09-box-cylinder --no-enclosing       skip the one-box comparison
 //        ./09-box-cylinder --no-responses       skip the responses
-//        ./09-box-cylinder --csv                CSV on stdout (the tables go to stderr): level,layout,
+//        ./09-box-cylinder --csv                CSV on stdout (the tables go to stderr):
+//        level,layout,
 //                                               depth,omega,quantity,mode_i,mode_j,heading_deg,re,im,
 //                                               nondim_re,nondim_im
 //        ./09-box-cylinder --csv-file out.csv   the tables, and the same CSV into out.csv
 //        ./09-box-cylinder --check 1e-3         exit code 1 if an identity exceeds 1e-3 (or the
-//                                               enclosing box differs by more than --agreement, 0.1)
+//                                               enclosing box differs by more than --agreement,
+//                                               0.1)
 //
 // What:  the floating box and vertical cylinder side by side of van Oortmerssen (1979, 1981), the
 //        paper's Figs 14–18: two bodies oscillating independently in close proximity. The cylinder
 //        (body 0, radius 0.4 m, draft 0.3 m) at x = +0.75 m and the box (body 1, 1.0 × 0.8 m,
 //        draft 0.3 m) at x = −0.75 m, each in its own box S_J (the paper's separate boundaries);
 //        hydro::Study finds the plane of symmetry y = 0 and solves half of the problem irrep by
-//        irrep. Waves along +x (heading 0: from the box towards the cylinder). It prints the paper's
-//        six modes (surge, heave and pitch of each body, pitch about the body's centre of
+//        irrep. Waves along +x (heading 0: from the box towards the cylinder). It prints the
+//        paper's six modes (surge, heave and pitch of each body, pitch about the body's centre of
 //        floatation) of the 12 × 12 added mass and damping, the exciting forces (direct and
 //        Haskind), and the free bodies' responses in 1 m of water with the box's pitch resonance,
 //        beside the identities every result must pass and a second discretisation: one box
@@ -38,9 +46,9 @@
 //
 // Reference: R. Eatock Taylor & J. Zietsman, "Hydrodynamic loading on multi-component bodies",
 //        section "Floating box and cylinder", Figs 14–18, Table 1 (meshes 8, 9, 10); G. van
-//        Oortmerssen, "Hydrodynamic interaction between two structures floating in waves", BOSS '79,
-//        London, paper 26. docs/examples/09-box-cylinder.md gives the dimensions chosen (Fig 14 is
-//        not legible) and the measured identities, convergence and times.
+//        Oortmerssen, "Hydrodynamic interaction between two structures floating in waves", BOSS
+//        '79, London, paper 26. docs/examples/09-box-cylinder.md gives the dimensions chosen (Fig
+//        14 is not legible) and the measured identities, convergence and times.
 
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/core/constants.hpp>
@@ -96,7 +104,8 @@ constexpr int box_pitch = 10;  // body 1, rigid mode 4
 
 std::string mode_name(int i)
 {
-  return std::string(body_names[static_cast<std::size_t>(i / 6)]) + " " + rigid_names[static_cast<std::size_t>(i % 6)];
+  return std::string(body_names[static_cast<std::size_t>(i / 6)]) + " " +
+         rigid_names[static_cast<std::size_t>(i % 6)];
 }
 
 /// The submerged volumes V(1), V(2) (exact) and the non-dimensional scheme, for mode i of body
@@ -104,7 +113,8 @@ std::string mode_name(int i)
 ///   A_ij / (ρ √(V_i V_j) L_i^{p_i} L_j^{p_j}),   B_ij / (ρ ω √(V_i V_j) L_i^{p_i} L_j^{p_j}),
 ///   X_i / (ρ g V_i L_i^{p_i − 1}),   ξ_i / A for translations, ξ_i / (k A) for rotations.
 struct Scheme {
-  std::array<double, 2> volume{cylinder_radius * cylinder_radius * pi * cylinder_draft, box_length * box_beam * box_draft};
+  std::array<double, 2> volume{cylinder_radius * cylinder_radius * pi * cylinder_draft,
+                               box_length* box_beam* box_draft};
   double scale(int i) const
   {
     const auto b = static_cast<std::size_t>(i / 6);
@@ -125,12 +135,19 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
 {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
-double cpu_seconds_since(std::clock_t c0) { return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC; }
+double cpu_seconds_since(std::clock_t c0)
+{
+  return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+}
 
 bie::Box box_of(const mesh::BoxExtents& b)
 {
-  return {0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max), 0.5 * (b.x_max - b.x_min),
-          0.5 * (b.y_max - b.y_min), -b.bottom, b.on_seabed};
+  return {0.5 * (b.x_min + b.x_max),
+          0.5 * (b.y_min + b.y_max),
+          0.5 * (b.x_max - b.x_min),
+          0.5 * (b.y_max - b.y_min),
+          -b.bottom,
+          b.on_seabed};
 }
 
 /// The irregular frequencies of the boxes within 5 % of ω, as "box (m,n) ω …" (every class:
@@ -141,8 +158,8 @@ std::string near_irregular(const std::vector<bie::Box>& boxes, double omega)
   for (std::size_t b = 0; b < boxes.size(); ++b)
     for (const auto& f : bie::near_irregular_frequencies(boxes[b], omega * omega / gravity, 0.05)) {
       char s[96];
-      std::snprintf(s, sizeof s, "%sbox %zu (%d,%d) at omega %.3f", out.empty() ? "" : ", ", b, f.m, f.n,
-                    std::sqrt(f.nu * gravity));
+      std::snprintf(s, sizeof s, "%sbox %zu (%d,%d) at omega %.3f", out.empty() ? "" : ", ", b, f.m,
+                    f.n, std::sqrt(f.nu * gravity));
       out += s;
     }
   return out;
@@ -205,7 +222,8 @@ void append_merging(mesh::Mesh<E>& a, const mesh::Mesh<E>& b, double tolerance)
 {
   using Key = std::array<long long, 3>;
   auto key = [&](const mesh::Point3& p) {
-    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance), std::llround(p[2] / tolerance)};
+    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance),
+               std::llround(p[2] / tolerance)};
   };
   std::map<Key, int> index;
   for (int i = 0; i < a.n_nodes(); ++i) index.emplace(key(a.nodes[static_cast<std::size_t>(i)]), i);
@@ -234,7 +252,8 @@ mesh::Mesh<E> box_cell(int level, double water_depth, int n_top, int n_below)
   RingPlan plan = box_plan(at, cell_half_x, cell_half_y);
   for (int k = 0; k <= 8; ++k) {
     const Point2 u = square_point(k);
-    plan.body[static_cast<std::size_t>(k)] = plan.core[static_cast<std::size_t>(k)] = at.body({bx * u[0], by * u[1]});
+    plan.body[static_cast<std::size_t>(k)] = plan.core[static_cast<std::size_t>(k)] =
+        at.body({bx * u[0], by * u[1]});
   }
   plan.centre = at.body({0, 0});
   const int m = 2 * level + 1;
@@ -244,7 +263,8 @@ mesh::Mesh<E> box_cell(int level, double water_depth, int n_top, int n_below)
   plan.n_radial = cells(std::min(cell_half_x - bx, cell_half_y - by), h);
   std::vector<mesh::Block> blocks;
   add_layers(blocks, plan,
-             {{-box_draft, 0.0, n_top, true, false, false}, {-cell_depth, -box_draft, n_below, true, false, true}},
+             {{-box_draft, 0.0, n_top, true, false, false},
+              {-cell_depth, -box_draft, n_below, true, false, true}},
              o.domain);
   return finish<E>(blocks, o, box_extents(o, cell_half_x, cell_half_y, cell_depth)).mesh;
 }
@@ -270,7 +290,8 @@ Layout enclosing_box(int level, double water_depth)
   l.mesh = mesh::truncated_cylinder<E>(cylinder_radius, cylinder_draft, o).mesh;
   // the cylinder generator's layers (uniform cells, edge grading 1): cells of h = (π/4) a / m
   const double h = 0.25 * pi * cylinder_radius / (2 * level + 1);
-  const int n_top = mesh::detail::cells(cylinder_draft, h), n_below = mesh::detail::cells(cell_depth - cylinder_draft, h);
+  const int n_top = mesh::detail::cells(cylinder_draft, h),
+            n_below = mesh::detail::cells(cell_depth - cylinder_draft, h);
   const int n_cylinder_nodes = l.mesh.n_nodes();
   const mesh::Mesh<E> other = box_cell(level, water_depth, n_top, n_below);
   append_merging(l.mesh, other, 1e-7);
@@ -289,7 +310,8 @@ Layout enclosing_box(int level, double water_depth)
   // the common face must have merged: no face left exposed at x = 0 (it would pass as a body face)
   for (const auto& f : l.mesh.boundary_faces) {
     bool on_seam = true;
-    for (int n : l.mesh.face_nodes(f)) on_seam = on_seam && std::abs(l.mesh.nodes[static_cast<std::size_t>(n)][0]) < 1e-9;
+    for (int n : l.mesh.face_nodes(f))
+      on_seam = on_seam && std::abs(l.mesh.nodes[static_cast<std::size_t>(n)][0]) < 1e-9;
     if (on_seam)
       throw std::runtime_error("enclosing box: the two cells do not meet node for node at x = 0 (" +
                                std::to_string(n_merged) + " nodes merged)");
@@ -308,7 +330,8 @@ struct EnclosingRun {
   std::vector<hydro::FrequencyResult> results;  // heading 0
 };
 
-EnclosingRun solve_enclosing(int level, double depth, const std::vector<double>& omegas, bool symmetric)
+EnclosingRun solve_enclosing(int level, double depth, const std::vector<double>& omegas,
+                             bool symmetric)
 {
   using Clock = std::chrono::steady_clock;
   EnclosingRun out;
@@ -323,17 +346,20 @@ EnclosingRun solve_enclosing(int level, double depth, const std::vector<double>&
     const auto t1 = Clock::now();
     for (double w : omegas) {
       const hydro::Frequency f = hydro::Frequency::from_omega(w, water);
-      out.results.push_back(hydro::solve_frequency(system, hydro::make_green<Green>(f), f, {0.0}, modes));
+      out.results.push_back(
+          hydro::solve_frequency(system, hydro::make_green<Green>(f), f, {0.0}, modes));
     }
     out.per_frequency_s = seconds_since(t1) / static_cast<double>(omegas.size());
   };
   auto with_green = [&]<class Green>(std::type_identity<Green>) {
-    const bie::SingularModel sm = bie::singular_model(hydro::make_green<Green>(hydro::Frequency::from_omega(omegas.front(), water)));
+    const bie::SingularModel sm = bie::singular_model(
+        hydro::make_green<Green>(hydro::Frequency::from_omega(omegas.front(), water)));
     if (symmetric) {
       using Y = symmetry::ReflectionY;
       const mesh::Mesh<E> half = symmetry::fundamental_part<Y>(l.mesh);
       const auto [bodies, boxes] = symmetry::mesh_permutations<Y>(l.mesh);
-      const hydro::SymmetricCoupledSystem<E, Y> system(half, sm, bodies, hydro::SolveStrategy::frontal, boxes);
+      const hydro::SymmetricCoupledSystem<E, Y> system(half, sm, bodies,
+                                                       hydro::SolveStrategy::frontal, boxes);
       for (int chi = 0; chi < Y::order; ++chi) (void)system.condensation_info(chi);
       out.n_solved = half.n_nodes();
       sweep.template operator()<Green>(system);
@@ -344,8 +370,10 @@ EnclosingRun solve_enclosing(int level, double depth, const std::vector<double>&
       sweep.template operator()<Green>(system);
     }
   };
-  if (std::isfinite(depth)) with_green(std::type_identity<green::FiniteDepthGreen>{});
-  else with_green(std::type_identity<green::InfiniteDepthGreen>{});
+  if (std::isfinite(depth))
+    with_green(std::type_identity<green::FiniteDepthGreen>{});
+  else
+    with_green(std::type_identity<green::InfiniteDepthGreen>{});
   return out;
 }
 
@@ -372,13 +400,15 @@ Eigen::MatrixXd paper_block(const Eigen::MatrixXd& m)
   Eigen::MatrixXd out(6, 6);
   for (int i = 0; i < 6; ++i)
     for (int j = 0; j < 6; ++j)
-      out(i, j) = m(paper_modes[static_cast<std::size_t>(i)], paper_modes[static_cast<std::size_t>(j)]);
+      out(i, j) =
+          m(paper_modes[static_cast<std::size_t>(i)], paper_modes[static_cast<std::size_t>(j)]);
   return out;
 }
 Eigen::VectorXcd paper_forces(const hydro::FrequencyResult& r, int heading = 0)
 {
   Eigen::VectorXcd out(6);
-  for (int i = 0; i < 6; ++i) out(i) = r.excitation(heading, paper_modes[static_cast<std::size_t>(i)]);
+  for (int i = 0; i < 6; ++i)
+    out(i) = r.excitation(heading, paper_modes[static_cast<std::size_t>(i)]);
   return out;
 }
 
@@ -386,9 +416,10 @@ Eigen::VectorXcd paper_forces(const hydro::FrequencyResult& r, int heading = 0)
 // 4. Identities of one frequency (all 12 modes, all headings).
 struct Identities {
   double symmetry_a = 0, symmetry_b = 0;  // max |A − Aᵀ| / max |A| (cross-body entries included); B
-  double cross_a = 0, cross_b = 0;        // the same over the cross-body block only: A_ij vs A_ji, i ∈ 0, j ∈ 1
-  double haskind = 0;                     // hydro::haskind_error
-  double energy = -1;                     // hydro::energy_relation_error (≥ 8 equally spaced headings)
+  double cross_a = 0,
+         cross_b = 0;  // the same over the cross-body block only: A_ij vs A_ji, i ∈ 0, j ∈ 1
+  double haskind = 0;  // hydro::haskind_error
+  double energy = -1;  // hydro::energy_relation_error (≥ 8 equally spaced headings)
 };
 
 Identities identities(const hydro::FrequencyResult& r)
@@ -422,8 +453,8 @@ struct LevelRun {
   std::vector<Eigen::Matrix3d> inertia;
 };
 
-LevelRun solve_level(int level, double depth, const std::vector<double>& omegas, const std::vector<double>& headings,
-                     hydro::SymmetryChoice symmetry)
+LevelRun solve_level(int level, double depth, const std::vector<double>& omegas,
+                     const std::vector<double>& headings, hydro::SymmetryChoice symmetry)
 {
   const std::clock_t c0 = std::clock();
   const hydro::Study<E> s = make_study(level, depth, omegas, headings, symmetry);
@@ -444,7 +475,8 @@ LevelRun solve_level(int level, double depth, const std::vector<double>& omegas,
   out.hydrostatics = model.hydrostatics;
   out.inertia = model.inertia;
   for (int b = 0; b < 2; ++b) {
-    const double exact = density * gravity * s.bodies[static_cast<std::size_t>(b)].mesh.exact_waterplane_area;
+    const double exact =
+        density * gravity * s.bodies[static_cast<std::size_t>(b)].mesh.exact_waterplane_area;
     out.c33_error[static_cast<std::size_t>(b)] =
         std::abs(model.hydrostatics[static_cast<std::size_t>(b)].restoring[2][2] - exact) / exact;
   }
@@ -457,11 +489,11 @@ struct ResponseRun {
   std::vector<double> omegas;                   // sorted
   std::vector<hydro::FrequencyResult> results;  // per omega
   std::vector<Eigen::VectorXcd> motions;        // per omega: the 12 RAOs, heading 0
-  double i55 = 0, c55 = 0;                      // the box's pitch inertia and restoring about its reference point
-  double cylinder_resonance = -1;               // the same root for the cylinder's pitch (mode 4)
-  double surge_pitch_resonance = -1;            // the box's surge-pitch pair with surge free (no restoring)
-  double resonance = -1;                        // ω with ω² (I55 + A55(ω)) = C55
-  double peak_omega = -1, peak = 0;             // the largest |ξ5| / k of the box (interpolated equations)
+  double i55 = 0, c55 = 0;  // the box's pitch inertia and restoring about its reference point
+  double cylinder_resonance = -1;     // the same root for the cylinder's pitch (mode 4)
+  double surge_pitch_resonance = -1;  // the box's surge-pitch pair with surge free (no restoring)
+  double resonance = -1;              // ω with ω² (I55 + A55(ω)) = C55
+  double peak_omega = -1, peak = 0;   // the largest |ξ5| / k of the box (interpolated equations)
   double solved_peak_omega = -1, solved_peak = 0;  // the largest among the frequencies solved
   std::vector<bie::Box> boxes;
   double setup_s = 0, per_frequency_s = 0;
@@ -470,7 +502,8 @@ struct ResponseRun {
 
 /// The root of ω² (I55 + A55(ω)) − C55 with A55 linear in ω between the frequencies solved (−1 if
 /// none inside them), by bisection on the interpolated equation.
-double pitch_resonance(const std::vector<double>& w, const std::vector<double>& a55, double i55, double c55)
+double pitch_resonance(const std::vector<double>& w, const std::vector<double>& a55, double i55,
+                       double c55)
 {
   auto f = [&](double omega, double a) { return omega * omega * (i55 + a) - c55; };
   for (std::size_t i = 0; i + 1 < w.size(); ++i) {
@@ -489,18 +522,22 @@ double pitch_resonance(const std::vector<double>& w, const std::vector<double>& 
 
 /// The 12 RAOs at ω from A, B, X interpolated linearly in ω between two results (the equations of
 /// motion solved with those), for a dense scan of the peak between frequencies solved.
-Eigen::VectorXcd interpolated_motions(const hydro::MotionModel& mm, const hydro::FrequencyResult& r0,
+Eigen::VectorXcd interpolated_motions(const hydro::MotionModel& mm,
+                                      const hydro::FrequencyResult& r0,
                                       const hydro::FrequencyResult& r1, double omega)
 {
   const double u = (omega - r0.omega()) / (r1.omega() - r0.omega());
   const Eigen::MatrixXd a = (1 - u) * r0.added_mass + u * r1.added_mass;
   const Eigen::MatrixXd b = (1 - u) * r0.damping + u * r1.damping;
-  const Eigen::VectorXcd x = ((1 - u) * r0.excitation.row(0) + u * r1.excitation.row(0)).transpose();
-  const Eigen::MatrixXcd z = (-omega * omega * (mm.mass + a) + mm.restoring).cast<C>() - C(0, omega) * b.cast<C>();
+  const Eigen::VectorXcd x =
+      ((1 - u) * r0.excitation.row(0) + u * r1.excitation.row(0)).transpose();
+  const Eigen::MatrixXcd z =
+      (-omega * omega * (mm.mass + a) + mm.restoring).cast<C>() - C(0, omega) * b.cast<C>();
   return Eigen::FullPivLU<Eigen::MatrixXcd>(z).solve(x);
 }
 
-ResponseRun solve_responses(int level, double depth, std::vector<double> omegas, hydro::SymmetryChoice symmetry, int n_refine)
+ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
+                            hydro::SymmetryChoice symmetry, int n_refine)
 {
   ResponseRun out;
   std::sort(omegas.begin(), omegas.end());
@@ -522,13 +559,16 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
     return a;
   };
   out.resonance = pitch_resonance(w, a55_of(), out.i55, out.c55);
-  auto scan_peak = [&](const std::vector<double>& ws, const std::vector<hydro::FrequencyResult>& rs) {
+  auto scan_peak = [&](const std::vector<double>& ws,
+                       const std::vector<hydro::FrequencyResult>& rs) {
     double peak = 0, at = -1;
     for (std::size_t i = 0; i + 1 < ws.size(); ++i)
       for (int k = 0; k <= 200; ++k) {
         const double omega = ws[i] + (ws[i + 1] - ws[i]) * k / 200.0;
-        const Eigen::VectorXcd xi = interpolated_motions(model.motion_model, rs[i], rs[i + 1], omega);
-        const double v = std::abs(xi(box_pitch)) / hydro::Frequency::from_omega(omega, s.water).wavenumber();
+        const Eigen::VectorXcd xi =
+            interpolated_motions(model.motion_model, rs[i], rs[i + 1], omega);
+        const double v =
+            std::abs(xi(box_pitch)) / hydro::Frequency::from_omega(omega, s.water).wavenumber();
         if (v > peak) peak = v, at = omega;
       }
     return std::pair{peak, at};
@@ -549,7 +589,8 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
     results.insert(results.end(), r2.results.begin(), r2.results.end());
     std::vector<std::size_t> order(w.size());
     for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return w[a] < w[b]; });
+    std::sort(order.begin(), order.end(),
+              [&](std::size_t a, std::size_t b) { return w[a] < w[b]; });
     std::vector<double> w2;
     std::vector<hydro::FrequencyResult> r3;
     for (std::size_t i : order) w2.push_back(w[i]), r3.push_back(results[i]);
@@ -560,23 +601,27 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
   {
     std::vector<double> a44;
     for (const auto& fr : results) a44.push_back(fr.added_mass(4, 4));
-    out.cylinder_resonance = pitch_resonance(w, a44, model.motion_model.mass(4, 4), model.motion_model.restoring(4, 4));
+    out.cylinder_resonance =
+        pitch_resonance(w, a44, model.motion_model.mass(4, 4), model.motion_model.restoring(4, 4));
   }
   // with surge free (C11 = 0) the box's surge-pitch pair resonates where
   // ω² [(M11 + A11)(M55 + A55) − (M15 + A15)²] = C55 (M11 + A11): pitch about a point near G
   {
     const hydro::MotionModel& mm = model.motion_model;
     constexpr int su = 6, pi5 = box_pitch;
-    std::vector<double> effective;  // (M55 + A55) − (M15 + A15)² / (M11 + A11), as an "A55" over I55 = 0
+    std::vector<double>
+        effective;  // (M55 + A55) − (M15 + A15)² / (M11 + A11), as an "A55" over I55 = 0
     for (const auto& fr : results) {
-      const double m11 = mm.mass(su, su) + fr.added_mass(su, su), m15 = mm.mass(su, pi5) + fr.added_mass(su, pi5);
+      const double m11 = mm.mass(su, su) + fr.added_mass(su, su),
+                   m15 = mm.mass(su, pi5) + fr.added_mass(su, pi5);
       effective.push_back(mm.mass(pi5, pi5) + fr.added_mass(pi5, pi5) - m15 * m15 / m11);
     }
     out.surge_pitch_resonance = pitch_resonance(w, effective, 0.0, mm.restoring(pi5, pi5));
   }
   out.omegas = w;
   out.results = results;
-  for (const auto& fr : results) out.motions.push_back(hydro::solve_motions(model.motion_model, fr).row(0).transpose());
+  for (const auto& fr : results)
+    out.motions.push_back(hydro::solve_motions(model.motion_model, fr).row(0).transpose());
   // the peak of |ξ5| / k of the box: among the frequencies solved, and on a dense scan of the
   // equations of motion with A, B, X linear in ω between them
   for (std::size_t i = 0; i < w.size(); ++i) {
@@ -606,7 +651,8 @@ std::vector<double> parse_list(const std::string& option, const char* s)
 double parse_number(const std::string& option, const char* s, bool allow_infinite = false)
 {
   const std::string t = s;
-  if (allow_infinite && (t == "inf" || t == "infinite")) return std::numeric_limits<double>::infinity();
+  if (allow_infinite && (t == "inf" || t == "infinite"))
+    return std::numeric_limits<double>::infinity();
   char* end = nullptr;
   const double x = std::strtod(s, &end);
   if (t.empty() || *end != '\0' || !std::isfinite(x) || x <= 0)
@@ -627,8 +673,10 @@ int main(int argc, char** argv)
   const char* csv_file = nullptr;
   hydro::SymmetryChoice symmetry = hydro::SymmetryChoice::automatic;
   const char* usage =
-      "usage: %s [--level N | --levels a,b,...] [--omegas w1,w2,...] [--response-omegas w1,...] [--depth d|inf]\n"
-      "       [--response-depth d] [--headings n] [--refine n] [--symmetry auto|none] [--no-enclosing] [--no-responses]\n"
+      "usage: %s [--level N | --levels a,b,...] [--omegas w1,w2,...] [--response-omegas w1,...] "
+      "[--depth d|inf]\n"
+      "       [--response-depth d] [--headings n] [--refine n] [--symmetry auto|none] "
+      "[--no-enclosing] [--no-responses]\n"
       "       [--csv | --csv-file path] [--check tol] [--agreement tol]\n";
   try {
     for (int i = 1; i < argc; ++i) {
@@ -636,43 +684,65 @@ int main(int argc, char** argv)
       const bool has = i + 1 < argc;
       auto integer = [&](int min) {
         const double x = parse_number(a, argv[++i]);
-        if (x != std::floor(x) || x < min || x > 1000) throw std::invalid_argument(a + ": \"" + argv[i] + "\" is not an integer in [" + std::to_string(min) + ", 1000]");
+        if (x != std::floor(x) || x < min || x > 1000)
+          throw std::invalid_argument(a + ": \"" + argv[i] + "\" is not an integer in [" +
+                                      std::to_string(min) + ", 1000]");
         return static_cast<int>(x);
       };
-      if (a == "--csv") csv = true;
-      else if (a == "--csv-file" && has) csv_file = argv[++i];
-      else if (a == "--no-enclosing") enclosing = false;
-      else if (a == "--no-responses") responses = false;
-      else if (a == "--level" && has) levels = {integer(1)};
+      if (a == "--csv")
+        csv = true;
+      else if (a == "--csv-file" && has)
+        csv_file = argv[++i];
+      else if (a == "--no-enclosing")
+        enclosing = false;
+      else if (a == "--no-responses")
+        responses = false;
+      else if (a == "--level" && has)
+        levels = {integer(1)};
       else if (a == "--levels" && has) {
         levels.clear();
         for (double l : parse_list(a, argv[++i])) {
-          if (l != std::floor(l) || l > 10) throw std::invalid_argument("--levels: " + std::to_string(l) + " is not a level 1 ... 10");
+          if (l != std::floor(l) || l > 10)
+            throw std::invalid_argument("--levels: " + std::to_string(l) +
+                                        " is not a level 1 ... 10");
           levels.push_back(static_cast<int>(l));
         }
-      } else if ((a == "--omegas" || a == "--frequencies") && has) omegas = parse_list(a, argv[++i]);
-      else if (a == "--response-omegas" && has) response_omegas = parse_list(a, argv[++i]);
-      else if (a == "--depth" && has) depth = parse_number(a, argv[++i], true);
-      else if (a == "--response-depth" && has) depth_r = parse_number(a, argv[++i], true);
-      else if (a == "--headings" && has) n_headings = integer(1);
+      } else if ((a == "--omegas" || a == "--frequencies") && has)
+        omegas = parse_list(a, argv[++i]);
+      else if (a == "--response-omegas" && has)
+        response_omegas = parse_list(a, argv[++i]);
+      else if (a == "--depth" && has)
+        depth = parse_number(a, argv[++i], true);
+      else if (a == "--response-depth" && has)
+        depth_r = parse_number(a, argv[++i], true);
+      else if (a == "--headings" && has)
+        n_headings = integer(1);
       else if (a == "--refine" && has) {
         const std::string v = argv[++i];
-        if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 2 || std::stoi(v) > 20)
+        if (v.empty() || v.find_first_not_of("0123456789") != std::string::npos || v.size() > 2 ||
+            std::stoi(v) > 20)
           throw std::invalid_argument("--refine: \"" + v + "\" is not an integer in [0, 20]");
         n_refine = std::stoi(v);
-      }
-      else if (a == "--check" && has) check = parse_number(a, argv[++i]);
-      else if (a == "--agreement" && has) agreement = parse_number(a, argv[++i]);
+      } else if (a == "--check" && has)
+        check = parse_number(a, argv[++i]);
+      else if (a == "--agreement" && has)
+        agreement = parse_number(a, argv[++i]);
       else if (a == "--symmetry" && has) {
         const std::string v = argv[++i];
-        if (v == "none") symmetry = hydro::SymmetryChoice::none;
-        else if (v == "auto") symmetry = hydro::SymmetryChoice::automatic;
-        else throw std::invalid_argument("--symmetry takes auto or none, not \"" + v + "\"");
-      } else throw std::invalid_argument(has || a.rfind("--", 0) != 0 ? "unknown option \"" + a + "\"" : a + " needs a value");
+        if (v == "none")
+          symmetry = hydro::SymmetryChoice::none;
+        else if (v == "auto")
+          symmetry = hydro::SymmetryChoice::automatic;
+        else
+          throw std::invalid_argument("--symmetry takes auto or none, not \"" + v + "\"");
+      } else
+        throw std::invalid_argument(has || a.rfind("--", 0) != 0 ? "unknown option \"" + a + "\""
+                                                                 : a + " needs a value");
     }
     for (double d : {depth, depth_r})
       if (d <= std::max(box_draft, cylinder_draft) + 0.2)
-        throw std::invalid_argument("water depth " + std::to_string(d) + " m must exceed the boxes' depth 0.5 m");
+        throw std::invalid_argument("water depth " + std::to_string(d) +
+                                    " m must exceed the boxes' depth 0.5 m");
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "09-box-cylinder: %s\n", e.what());
     std::fprintf(stderr, usage, argv[0]);
@@ -686,23 +756,32 @@ int main(int argc, char** argv)
     std::fprintf(stderr, "09-box-cylinder: cannot write %s\n", csv_file);
     return 2;
   }
-  if (table) std::fprintf(table, "level,layout,depth,omega,quantity,mode_i,mode_j,heading_deg,re,im,nondim_re,nondim_im\n");
-  auto csv_row = [&](int level, const char* layout, double d, double w, const char* q, int i, int j, double h, C v, C nd) {
+  if (table)
+    std::fprintf(
+        table,
+        "level,layout,depth,omega,quantity,mode_i,mode_j,heading_deg,re,im,nondim_re,nondim_im\n");
+  auto csv_row = [&](int level, const char* layout, double d, double w, const char* q, int i, int j,
+                     double h, C v, C nd) {
     if (table)
-      std::fprintf(table, "%d,%s,%g,%.17g,%s,%d,%d,%g,%.17g,%.17g,%.17g,%.17g\n", level, layout, d, w, q, i, j, h, v.real(),
-                  v.imag(), nd.real(), nd.imag());
+      std::fprintf(table, "%d,%s,%g,%.17g,%s,%d,%d,%g,%.17g,%.17g,%.17g,%.17g\n", level, layout, d,
+                   w, q, i, j, h, v.real(), v.imag(), nd.real(), nd.imag());
   };
 
+  std::fprintf(
+      out,
+      "floating box and vertical cylinder (van Oortmerssen; Eatock Taylor & Zietsman Figs 14-18)\n"
+      "body 0 cylinder: radius %.2f m, draft %.2f m, axis at x = %+.2f m; body 1 box: %.2f x %.2f "
+      "m, draft %.2f m, "
+      "centre x = %+.2f m\nwater: rho = %g kg/m^3, g = %g m/s^2, depth %g m (coefficients), %g m "
+      "(responses); "
+      "waves along +x (heading 0, box towards cylinder)\n",
+      cylinder_radius, cylinder_draft, cylinder_x, box_length, box_beam, box_draft, box_x, density,
+      gravity, depth, depth_r);
   std::fprintf(out,
-               "floating box and vertical cylinder (van Oortmerssen; Eatock Taylor & Zietsman Figs 14-18)\n"
-               "body 0 cylinder: radius %.2f m, draft %.2f m, axis at x = %+.2f m; body 1 box: %.2f x %.2f m, draft %.2f m, "
-               "centre x = %+.2f m\nwater: rho = %g kg/m^3, g = %g m/s^2, depth %g m (coefficients), %g m (responses); "
-               "waves along +x (heading 0, box towards cylinder)\n",
-               cylinder_radius, cylinder_draft, cylinder_x, box_length, box_beam, box_draft, box_x, density, gravity, depth,
-               depth_r);
-  std::fprintf(out,
-               "non-dimensional: V(1) = %.5f m^3, V(2) = %.5f m^3, L(1) = %.3f m, L(2) = %.3f m; A_ij/(rho sqrt(V_i V_j) "
-               "L_i^p_i L_j^p_j),\n  B_ij/(rho omega sqrt(V_i V_j) L_i^p_i L_j^p_j), X_i/(rho g V_i L_i^(p_i - 1)) (p = 1 "
+               "non-dimensional: V(1) = %.5f m^3, V(2) = %.5f m^3, L(1) = %.3f m, L(2) = %.3f m; "
+               "A_ij/(rho sqrt(V_i V_j) "
+               "L_i^p_i L_j^p_j),\n  B_ij/(rho omega sqrt(V_i V_j) L_i^p_i L_j^p_j), X_i/(rho g "
+               "V_i L_i^(p_i - 1)) (p = 1 "
                "for pitch, 0 for surge, heave)\n",
                scheme.volume[0], scheme.volume[1], reference_length[0], reference_length[1]);
 
@@ -714,7 +793,8 @@ int main(int argc, char** argv)
   };
   std::vector<LevelRun> runs;
   double worst_agreement = 0;
-  std::map<int, std::map<std::size_t, std::array<double, 3>>> agreement_table;  // level → frequency → A, B, X
+  std::map<int, std::map<std::size_t, std::array<double, 3>>>
+      agreement_table;  // level → frequency → A, B, X
   try {
     for (int level : levels) {
       runs.push_back(solve_level(level, depth, omegas, headings, symmetry));
@@ -726,36 +806,47 @@ int main(int argc, char** argv)
           const Eigen::Matrix3d& ig = lr.inertia[static_cast<std::size_t>(b)];
           const double rgv = density * gravity * h.volume;
           std::fprintf(out,
-                       "%s: V = %.5f m^3, mass %.2f kg (rho V), G = (%+.3f, 0, %.3f) m (the centre of buoyancy), "
-                       "k_xx = %.4f, k_yy = %.4f m;\n  GM_T = %.4f m, GM_L = %.4f m, C33 = %.2f N/m, C55 = %.2f N m "
+                       "%s: V = %.5f m^3, mass %.2f kg (rho V), G = (%+.3f, 0, %.3f) m (the centre "
+                       "of buoyancy), "
+                       "k_xx = %.4f, k_yy = %.4f m;\n  GM_T = %.4f m, GM_L = %.4f m, C33 = %.2f "
+                       "N/m, C55 = %.2f N m "
                        "(about (%+.2f, 0, 0); mesh C33 vs rho g A_w: %.1e)\n",
-                       body_names[static_cast<std::size_t>(b)], h.volume, h.mass, h.centre_of_gravity[0], h.centre_of_gravity[2],
-                       std::sqrt(ig(0, 0) / h.mass), std::sqrt(ig(1, 1) / h.mass), h.restoring[3][3] / rgv,
-                       h.restoring[4][4] / rgv, h.restoring[2][2], h.restoring[4][4], h.reference_point[0],
-                       lr.c33_error[static_cast<std::size_t>(b)]);
+                       body_names[static_cast<std::size_t>(b)], h.volume, h.mass,
+                       h.centre_of_gravity[0], h.centre_of_gravity[2], std::sqrt(ig(0, 0) / h.mass),
+                       std::sqrt(ig(1, 1) / h.mass), h.restoring[3][3] / rgv,
+                       h.restoring[4][4] / rgv, h.restoring[2][2], h.restoring[4][4],
+                       h.reference_point[0], lr.c33_error[static_cast<std::size_t>(b)]);
         }
         for (std::size_t b = 0; b < lr.boxes.size(); ++b) {
           const bie::Box& bx = lr.boxes[b];
           const auto irr = bie::irregular_frequencies(bx, 64.0 / gravity);
-          std::fprintf(out, "box S_J of %s: [%.2f, %.2f] x [%.2f, %.2f] x [-%.2f, 0]; irregular frequencies below omega 8:",
-                       body_names[b], bx.center_x - bx.half_x, bx.center_x + bx.half_x, bx.center_y - bx.half_y,
-                       bx.center_y + bx.half_y, bx.depth);
-          for (const auto& f : irr) std::fprintf(out, " (%d,%d) %.3f", f.m, f.n, std::sqrt(f.nu * gravity));
+          std::fprintf(out,
+                       "box S_J of %s: [%.2f, %.2f] x [%.2f, %.2f] x [-%.2f, 0]; irregular "
+                       "frequencies below omega 8:",
+                       body_names[b], bx.center_x - bx.half_x, bx.center_x + bx.half_x,
+                       bx.center_y - bx.half_y, bx.center_y + bx.half_y, bx.depth);
+          for (const auto& f : irr)
+            std::fprintf(out, " (%d,%d) %.3f", f.m, f.n, std::sqrt(f.nu * gravity));
           std::fprintf(out, "\n");
         }
       }
       std::fprintf(out,
-                   "\nlevel %d (symmetry %s): %d nodes in the whole problem, %d solved per irrep, %d on S_J; setup %.1f s, "
+                   "\nlevel %d (symmetry %s): %d nodes in the whole problem, %d solved per irrep, "
+                   "%d on S_J; setup %.1f s, "
                    "%.1f s per frequency (%d headings), %.1f s CPU in all\n",
-                   level, lr.symmetry.c_str(), lr.n_nodes, lr.n_solved, lr.n_jump, lr.setup_s, lr.per_frequency_s, n_headings,
-                   lr.cpu_s);
+                   level, lr.symmetry.c_str(), lr.n_nodes, lr.n_solved, lr.n_jump, lr.setup_s,
+                   lr.per_frequency_s, n_headings, lr.cpu_s);
       for (int b = 0; b < 2; ++b)
-        take(lr.c33_error[static_cast<std::size_t>(b)], "level " + std::to_string(level) + " C33 of the " + body_names[static_cast<std::size_t>(b)]);
+        take(lr.c33_error[static_cast<std::size_t>(b)],
+             "level " + std::to_string(level) + " C33 of the " +
+                 body_names[static_cast<std::size_t>(b)]);
       for (std::size_t f = 0; f < lr.results.size(); ++f) {
         const hydro::FrequencyResult& r = lr.results[f];
         const double w = r.omega();
         const std::string near = near_irregular(lr.boxes, w);
-        if (!near.empty()) std::fprintf(stderr, "warning: omega = %g is within 5 %% of an irregular frequency: %s\n", w, near.c_str());
+        if (!near.empty())
+          std::fprintf(stderr, "warning: omega = %g is within 5 %% of an irregular frequency: %s\n",
+                       w, near.c_str());
         const Identities& id = lr.ids[f];
         char at[64];
         std::snprintf(at, sizeof at, "level %d, omega %g: ", level, w);
@@ -765,77 +856,103 @@ int main(int argc, char** argv)
         take(id.energy, at + std::string("energy relation"));
         for (int i = 0; i < n_modes; ++i) {
           for (int j = 0; j < n_modes; ++j) {
-            csv_row(level, "separate", depth, w, "A", i, j, -1, r.added_mass(i, j), r.added_mass(i, j) / scheme.added_mass(i, j));
-            csv_row(level, "separate", depth, w, "B", i, j, -1, r.damping(i, j), r.damping(i, j) / scheme.damping(i, j, w));
+            csv_row(level, "separate", depth, w, "A", i, j, -1, r.added_mass(i, j),
+                    r.added_mass(i, j) / scheme.added_mass(i, j));
+            csv_row(level, "separate", depth, w, "B", i, j, -1, r.damping(i, j),
+                    r.damping(i, j) / scheme.damping(i, j, w));
           }
           for (int h = 0; h < r.n_headings(); ++h) {
             const double deg = r.headings[static_cast<std::size_t>(h)] * 180 / pi;
-            csv_row(level, "separate", depth, w, "X", i, -1, deg, r.excitation(h, i), r.excitation(h, i) / scheme.force(i));
+            csv_row(level, "separate", depth, w, "X", i, -1, deg, r.excitation(h, i),
+                    r.excitation(h, i) / scheme.force(i));
             csv_row(level, "separate", depth, w, "XH", i, -1, deg, r.excitation_haskind(h, i),
                     r.excitation_haskind(h, i) / scheme.force(i));
           }
         }
         if (csv) continue;
         // -- 6. the tables of this frequency
-        std::printf("\nomega = %g rad/s (nu = %.4f 1/m, k = %.4f 1/m, omega sqrt(L(2)/g) = %.3f)%s%s\n", w, r.nu(),
-                    r.wavenumber(), w * std::sqrt(reference_length[1] / gravity), near.empty() ? "" : "  ** near ",
-                    near.c_str());
+        std::printf(
+            "\nomega = %g rad/s (nu = %.4f 1/m, k = %.4f 1/m, omega sqrt(L(2)/g) = %.3f)%s%s\n", w,
+            r.nu(), r.wavenumber(), w * std::sqrt(reference_length[1] / gravity),
+            near.empty() ? "" : "  ** near ", near.c_str());
         std::printf("  added mass A_ij (non-dimensional), the paper's modes 1-6\n              ");
         for (int j : paper_modes) std::printf(" %14s", mode_name(j).c_str());
         std::printf("\n");
         for (int i : paper_modes) {
           std::printf("  %-14s", mode_name(i).c_str());
-          for (int j : paper_modes) std::printf(" %14.5f", r.added_mass(i, j) / scheme.added_mass(i, j));
+          for (int j : paper_modes)
+            std::printf(" %14.5f", r.added_mass(i, j) / scheme.added_mass(i, j));
           std::printf("\n");
         }
         std::printf("  damping B_ij (non-dimensional)\n");
         for (int i : paper_modes) {
           std::printf("  %-14s", mode_name(i).c_str());
-          for (int j : paper_modes) std::printf(" %14.5f", r.damping(i, j) / scheme.damping(i, j, w));
+          for (int j : paper_modes)
+            std::printf(" %14.5f", r.damping(i, j) / scheme.damping(i, j, w));
           std::printf("\n");
         }
-        std::printf("  exciting forces, heading 0        |X| N/m or N m/m   |X| non-dim   phase deg   Haskind |X|\n");
+        std::printf(
+            "  exciting forces, heading 0        |X| N/m or N m/m   |X| non-dim   phase deg   "
+            "Haskind |X|\n");
         for (int i : paper_modes)
-          std::printf("  %-32s %14.5g %13.5f %11.2f %13.5g\n", mode_name(i).c_str(), std::abs(r.excitation(0, i)),
-                      std::abs(r.excitation(0, i)) / scheme.force(i), std::arg(r.excitation(0, i)) * 180 / pi,
+          std::printf("  %-32s %14.5g %13.5f %11.2f %13.5g\n", mode_name(i).c_str(),
+                      std::abs(r.excitation(0, i)), std::abs(r.excitation(0, i)) / scheme.force(i),
+                      std::arg(r.excitation(0, i)) * 180 / pi,
                       std::abs(r.excitation_haskind(0, i)));
-        std::printf("  identities (12 modes, %d headings): |A-At|/|A| %.1e (cross-body %.1e), |B-Bt|/|B| %.1e (cross-body "
-                    "%.1e), Haskind %.1e, energy ",
-                    r.n_headings(), id.symmetry_a, id.cross_a, id.symmetry_b, id.cross_b, id.haskind);
-        if (id.energy >= 0) std::printf("%.1e\n", id.energy);
-        else std::printf("- (fewer than 8 headings)\n");
+        std::printf(
+            "  identities (12 modes, %d headings): |A-At|/|A| %.1e (cross-body %.1e), |B-Bt|/|B| "
+            "%.1e (cross-body "
+            "%.1e), Haskind %.1e, energy ",
+            r.n_headings(), id.symmetry_a, id.cross_a, id.symmetry_b, id.cross_b, id.haskind);
+        if (id.energy >= 0)
+          std::printf("%.1e\n", id.energy);
+        else
+          std::printf("- (fewer than 8 headings)\n");
       }
-        // -- 3. the enclosing box against the separate boxes at this level
+      // -- 3. the enclosing box against the separate boxes at this level
       if (enclosing) {
         const LevelRun& lr = runs.back();
-        const EnclosingRun er = solve_enclosing(lr.level, depth, omegas, symmetry != hydro::SymmetryChoice::none);
+        const EnclosingRun er =
+            solve_enclosing(lr.level, depth, omegas, symmetry != hydro::SymmetryChoice::none);
         std::fprintf(out,
-                     "\nenclosing box [-1.50, 1.50] x [-0.60, 0.60] x [-0.50, 0] around both (level %d): %d nodes, %d solved "
+                     "\nenclosing box [-1.50, 1.50] x [-0.60, 0.60] x [-0.50, 0] around both "
+                     "(level %d): %d nodes, %d solved "
                      "per irrep, %d on S_J; setup %.1f s, %.1f s per frequency (1 heading)\n",
                      lr.level, er.n_nodes, er.n_solved, er.n_jump, er.setup_s, er.per_frequency_s);
         {
-          const auto irr = bie::irregular_frequencies({0.0, 0.0, 1.5, 0.6, 0.5, false}, 64.0 / gravity);
+          const auto irr =
+              bie::irregular_frequencies({0.0, 0.0, 1.5, 0.6, 0.5, false}, 64.0 / gravity);
           std::fprintf(out, "  its irregular frequencies below omega 8:");
-          for (const auto& f : irr) std::fprintf(out, " (%d,%d) %.3f", f.m, f.n, std::sqrt(f.nu * gravity));
+          for (const auto& f : irr)
+            std::fprintf(out, " (%d,%d) %.3f", f.m, f.n, std::sqrt(f.nu * gravity));
           std::fprintf(out, "\n");
         }
         std::fprintf(out,
-                     "  relative difference enclosing vs separate (|e - s| / max(|s|, 1 %% of the largest), 12 x 12 A and B, "
+                     "  relative difference enclosing vs separate (|e - s| / max(|s|, 1 %% of the "
+                     "largest), 12 x 12 A and B, "
                      "12 X at heading 0)\n  omega       A         B         X    largest at\n");
         for (std::size_t f = 0; f < er.results.size(); ++f) {
           const hydro::FrequencyResult &e = er.results[f], &s = lr.results[f];
           Eigen::Index ia = 0, ib = 0, ix = 0;
-          const Eigen::MatrixXd ea = e.added_mass, sa = s.added_mass, eb = e.damping, sb = s.damping;
+          const Eigen::MatrixXd ea = e.added_mass, sa = s.added_mass, eb = e.damping,
+                                sb = s.damping;
           const double da = relative_difference(ea, sa, &ia), db = relative_difference(eb, sb, &ib);
-          const Eigen::VectorXcd exv = e.excitation.row(0).transpose(), sxv = s.excitation.row(0).transpose();
+          const Eigen::VectorXcd exv = e.excitation.row(0).transpose(),
+                                 sxv = s.excitation.row(0).transpose();
           const double dx = relative_difference(exv, sxv, &ix);
-          const std::string near = near_irregular({bie::Box{0.0, 0.0, 1.5, 0.6, 0.5, false}}, e.omega());
+          const std::string near =
+              near_irregular({bie::Box{0.0, 0.0, 1.5, 0.6, 0.5, false}}, e.omega());
           std::string where;
-          if (da >= db && da >= dx) where = "A " + mode_name(static_cast<int>(ia % 12)) + " - " + mode_name(static_cast<int>(ia / 12));
-          else if (db >= dx) where = "B " + mode_name(static_cast<int>(ib % 12)) + " - " + mode_name(static_cast<int>(ib / 12));
-          else where = "X " + mode_name(static_cast<int>(ix));
-          std::fprintf(out, "  %5.2f  %8.1e  %8.1e  %8.1e    %s%s%s\n", e.omega(), da, db, dx, where.c_str(),
-                       near.empty() ? "" : "  ** near ", near.c_str());
+          if (da >= db && da >= dx)
+            where = "A " + mode_name(static_cast<int>(ia % 12)) + " - " +
+                    mode_name(static_cast<int>(ia / 12));
+          else if (db >= dx)
+            where = "B " + mode_name(static_cast<int>(ib % 12)) + " - " +
+                    mode_name(static_cast<int>(ib / 12));
+          else
+            where = "X " + mode_name(static_cast<int>(ix));
+          std::fprintf(out, "  %5.2f  %8.1e  %8.1e  %8.1e    %s%s%s\n", e.omega(), da, db, dx,
+                       where.c_str(), near.empty() ? "" : "  ** near ", near.c_str());
           if (near.empty()) worst_agreement = std::max({worst_agreement, da, db, dx});
           agreement_table[lr.level][f] = {da, db, dx};
           for (int i = 0; i < n_modes; ++i) {
@@ -845,7 +962,8 @@ int main(int argc, char** argv)
               csv_row(lr.level, "enclosing", depth, e.omega(), "B", i, j, -1, e.damping(i, j),
                       e.damping(i, j) / scheme.damping(i, j, e.omega()));
             }
-            csv_row(lr.level, "enclosing", depth, e.omega(), "X", i, -1, 0, e.excitation(0, i), e.excitation(0, i) / scheme.force(i));
+            csv_row(lr.level, "enclosing", depth, e.omega(), "X", i, -1, 0, e.excitation(0, i),
+                    e.excitation(0, i) / scheme.force(i));
           }
           take(hydro::asymmetry(e.added_mass), "enclosing A symmetry");
           take(hydro::asymmetry(e.damping), "enclosing B symmetry");
@@ -855,23 +973,30 @@ int main(int argc, char** argv)
     }
 
     if (enclosing) {
-      std::fprintf(out, "\nenclosing vs separate, largest over the levels and frequencies clear of irregular frequencies: %.2e "
-                        "(limit --agreement %.2e)\n", worst_agreement, agreement);
+      std::fprintf(out,
+                   "\nenclosing vs separate, largest over the levels and frequencies clear of "
+                   "irregular frequencies: %.2e "
+                   "(limit --agreement %.2e)\n",
+                   worst_agreement, agreement);
       if (check > 0 && worst_agreement > agreement) pass = false;
     }
 
     // -- the convergence table over the levels
     if (runs.size() > 1) {
       std::fprintf(out,
-                   "\nconvergence (separate boxes): the paper's 6 x 6 A, B and 6 X (heading 0), relative change from the "
-                   "level before\n  (|a_l - a_(l-1)| / max(|a_l|, 1 %% of the largest), the largest over the entries)\n"
-                   "  and the enclosing box against the separate boxes at the same level (A, B, X of all 12 modes)\n"
-                   "level  nodes  per irrep   S_J  setup s  s/freq  omega   change A change B change X    enc A    enc B    enc X\n");
+                   "\nconvergence (separate boxes): the paper's 6 x 6 A, B and 6 X (heading 0), "
+                   "relative change from the "
+                   "level before\n  (|a_l - a_(l-1)| / max(|a_l|, 1 %% of the largest), the "
+                   "largest over the entries)\n"
+                   "  and the enclosing box against the separate boxes at the same level (A, B, X "
+                   "of all 12 modes)\n"
+                   "level  nodes  per irrep   S_J  setup s  s/freq  omega   change A change B "
+                   "change X    enc A    enc B    enc X\n");
       for (std::size_t l = 0; l < runs.size(); ++l)
         for (std::size_t f = 0; f < omegas.size(); ++f) {
           const LevelRun& lr = runs[l];
-          std::fprintf(out, "%5d %6d %10d %5d %8.1f %7.1f %6.2f", lr.level, lr.n_nodes, lr.n_solved, lr.n_jump, lr.setup_s,
-                       lr.per_frequency_s, omegas[f]);
+          std::fprintf(out, "%5d %6d %10d %5d %8.1f %7.1f %6.2f", lr.level, lr.n_nodes, lr.n_solved,
+                       lr.n_jump, lr.setup_s, lr.per_frequency_s, omegas[f]);
           if (l == 0) {
             std::fprintf(out, "        -        -        -");
           } else {
@@ -879,14 +1004,15 @@ int main(int argc, char** argv)
             const Eigen::MatrixXd aa = paper_block(a.added_mass), pa = paper_block(p.added_mass);
             const Eigen::MatrixXd ab = paper_block(a.damping), pb = paper_block(p.damping);
             const Eigen::VectorXcd ax = paper_forces(a), px = paper_forces(p);
-            std::fprintf(out, " %8.1e %8.1e %8.1e", relative_difference(pa, aa), relative_difference(pb, ab),
-                         relative_difference(px, ax));
+            std::fprintf(out, " %8.1e %8.1e %8.1e", relative_difference(pa, aa),
+                         relative_difference(pb, ab), relative_difference(px, ax));
           }
           const auto it = agreement_table.find(lr.level);
           if (it != agreement_table.end() && it->second.count(f)) {
             const auto& d = it->second.at(f);
             std::fprintf(out, " %8.1e %8.1e %8.1e\n", d[0], d[1], d[2]);
-          } else std::fprintf(out, "\n");
+          } else
+            std::fprintf(out, "\n");
         }
       // each level nearer the finest than the one before (over the paper's modes, every frequency)
       if (runs.size() > 2) {
@@ -904,7 +1030,8 @@ int main(int argc, char** argv)
                          relative_difference(bb, zb) <= relative_difference(ab, zb) &&
                          relative_difference(bx, zx) <= relative_difference(ax, zx);
           }
-        std::fprintf(out, "each level nearer the finest than the one before: %s\n", converging ? "yes" : "NO");
+        std::fprintf(out, "each level nearer the finest than the one before: %s\n",
+                     converging ? "yes" : "NO");
         if (check > 0 && !converging) pass = false;
       }
     }
@@ -913,17 +1040,26 @@ int main(int argc, char** argv)
     if (responses) {
       const int level = runs.front().level;
       const ResponseRun rr = solve_responses(level, depth_r, response_omegas, symmetry, n_refine);
-      std::fprintf(out,
-                   "\nresponses of the free bodies in %g m of water (level %d, heading 0, %d nodes, %d per irrep; setup %.1f "
-                   "s, %.1f s per frequency), per unit wave amplitude:\n  translations |xi|/A (m/m), pitch |xi|/(k A)\n"
-                   "  omega      k    cyl surge  cyl heave  cyl pitch  box surge  box heave  box pitch\n",
-                   depth_r, level, rr.n_nodes, rr.n_solved, rr.setup_s, rr.per_frequency_s);
+      std::fprintf(
+          out,
+          "\nresponses of the free bodies in %g m of water (level %d, heading 0, %d nodes, %d per "
+          "irrep; setup %.1f "
+          "s, %.1f s per frequency), per unit wave amplitude:\n  translations |xi|/A (m/m), pitch "
+          "|xi|/(k A)\n"
+          "  omega      k    cyl surge  cyl heave  cyl pitch  box surge  box heave  box pitch\n",
+          depth_r, level, rr.n_nodes, rr.n_solved, rr.setup_s, rr.per_frequency_s);
       for (std::size_t f = 0; f < rr.omegas.size(); ++f) {
         const hydro::FrequencyResult& r = rr.results[f];
         const std::string near = near_irregular(rr.boxes, r.omega());
-        if (!near.empty()) std::fprintf(stderr, "warning: omega = %g (responses) is within 5 %% of an irregular frequency: %s\n", r.omega(), near.c_str());
+        if (!near.empty())
+          std::fprintf(
+              stderr,
+              "warning: omega = %g (responses) is within 5 %% of an irregular frequency: %s\n",
+              r.omega(), near.c_str());
         std::fprintf(out, "  %5.3f %6.3f", r.omega(), r.wavenumber());
-        for (int i : paper_modes) std::fprintf(out, " %10.4f", std::abs(rr.motions[f](i)) / Scheme::motion(i, r.wavenumber()));
+        for (int i : paper_modes)
+          std::fprintf(out, " %10.4f",
+                       std::abs(rr.motions[f](i)) / Scheme::motion(i, r.wavenumber()));
         std::fprintf(out, "%s%s\n", near.empty() ? "" : "  ** near ", near.c_str());
         for (int i = 0; i < n_modes; ++i)
           csv_row(level, "responses", depth_r, r.omega(), "RAO", i, -1, 0, rr.motions[f](i),
@@ -932,23 +1068,30 @@ int main(int argc, char** argv)
         take(hydro::asymmetry(r.damping), "responses B symmetry");
         take(hydro::haskind_error(r), "responses Haskind");
       }
-      std::fprintf(out, "box pitch: I55 = %.4f kg m^2, C55 = %.3f N m about (%.2f, 0, 0)\n", rr.i55, rr.c55, box_x);
+      std::fprintf(out, "box pitch: I55 = %.4f kg m^2, C55 = %.3f N m about (%.2f, 0, 0)\n", rr.i55,
+                   rr.c55, box_x);
       if (rr.resonance > 0) {
         const double w = rr.resonance;
         std::fprintf(out,
-                     "box pitch resonance (omega^2 (I55 + A55(omega)) = C55, A55 linear in omega between the frequencies "
+                     "box pitch resonance (omega^2 (I55 + A55(omega)) = C55, A55 linear in omega "
+                     "between the frequencies "
                      "solved): omega = %.4f rad/s (period %.3f s, omega sqrt(L(2)/g) = %.4f)\n",
                      w, 2 * pi / w, w * std::sqrt(reference_length[1] / gravity));
-      } else std::fprintf(out, "box pitch resonance: not inside the frequencies solved\n");
+      } else
+        std::fprintf(out, "box pitch resonance: not inside the frequencies solved\n");
       if (rr.surge_pitch_resonance > 0)
         std::fprintf(out,
-                     "box surge-pitch resonance with surge free (omega^2 [(M11 + A11)(M55 + A55) - (M15 + A15)^2] = C55 "
+                     "box surge-pitch resonance with surge free (omega^2 [(M11 + A11)(M55 + A55) - "
+                     "(M15 + A15)^2] = C55 "
                      "(M11 + A11)): omega = %.4f rad/s\n",
                      rr.surge_pitch_resonance);
       if (rr.cylinder_resonance > 0)
-        std::fprintf(out, "cylinder pitch resonance (the same equation for its pitch): omega = %.4f rad/s\n", rr.cylinder_resonance);
+        std::fprintf(
+            out, "cylinder pitch resonance (the same equation for its pitch): omega = %.4f rad/s\n",
+            rr.cylinder_resonance);
       std::fprintf(out,
-                   "box pitch RAO peak: |xi5|/(kA) = %.3f at omega %.4f rad/s (equations of motion with A, B, X linear in "
+                   "box pitch RAO peak: |xi5|/(kA) = %.3f at omega %.4f rad/s (equations of motion "
+                   "with A, B, X linear in "
                    "omega between the frequencies solved); largest solved %.3f at omega %.4f\n",
                    rr.peak, rr.peak_omega, rr.solved_peak, rr.solved_peak_omega);
     }
@@ -960,8 +1103,8 @@ int main(int argc, char** argv)
   if (table && table != stdout) std::fclose(table);
   if (check > 0) {
     if (worst_identity > check) pass = false;
-    std::fprintf(out, "\nlargest identity error %.3e (%s; limit %.3e): %s\n", worst_identity, worst_where.c_str(), check,
-                 pass ? "PASS" : "FAIL");
+    std::fprintf(out, "\nlargest identity error %.3e (%s; limit %.3e): %s\n", worst_identity,
+                 worst_where.c_str(), check, pass ? "PASS" : "FAIL");
   }
   return pass ? 0 : 1;
 }
