@@ -228,29 +228,6 @@ struct EnclosingClassifier {
   }
 };
 
-/// Appends b to a and merges the nodes of b that coincide (to `tolerance`) with nodes of a.
-void append_merging(mesh::Mesh<Hex>& a, const mesh::Mesh<Hex>& b, double tolerance)
-{
-  using Key = std::array<long long, 3>;
-  auto key = [&](const mesh::Point3& p) {
-    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance),
-               std::llround(p[2] / tolerance)};
-  };
-  std::map<Key, int> index;
-  for (int i = 0; i < a.n_nodes(); ++i) index.emplace(key(a.nodes[static_cast<std::size_t>(i)]), i);
-  std::vector<int> renumber(static_cast<std::size_t>(b.n_nodes()));
-  for (int i = 0; i < b.n_nodes(); ++i) {
-    const mesh::Point3& p = b.nodes[static_cast<std::size_t>(i)];
-    const auto [it, inserted] = index.emplace(key(p), a.n_nodes());
-    if (inserted) a.nodes.push_back(p);
-    renumber[static_cast<std::size_t>(i)] = it->second;
-  }
-  for (auto element : b.elements) {
-    for (int& n : element) n = renumber[static_cast<std::size_t>(n)];
-    a.elements.push_back(element);
-  }
-}
-
 Layout enclosing_box(int level, double grading)
 {
   Layout l{"enclosing", {}, {}, {}};
@@ -308,7 +285,7 @@ Layout enclosing_box(int level, double grading)
       }
   const double tolerance = 1e-9 * (box.x_max - box.x_min);
   l.mesh = mesh::mesh_blocks<Hex>(fillers, tolerance);
-  for (const auto& cell : cells) append_merging(l.mesh, cell.mesh, 1e-7);
+  for (const auto& cell : cells) mesh::append_merging(l.mesh, cell.mesh, 1e-7);
   mesh::BoxClassifier classify;
   classify.box = box;
   classify.tolerance = tolerance;

@@ -217,29 +217,6 @@ struct Layout {
   std::vector<mesh::Point3> reference_points{{cylinder_x, 0.0, 0.0}, {box_x, 0.0, 0.0}};
 };
 
-/// Appends b to a and merges the nodes of b that coincide (to `tolerance`) with nodes of a.
-void append_merging(mesh::Mesh<E>& a, const mesh::Mesh<E>& b, double tolerance)
-{
-  using Key = std::array<long long, 3>;
-  auto key = [&](const mesh::Point3& p) {
-    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance),
-               std::llround(p[2] / tolerance)};
-  };
-  std::map<Key, int> index;
-  for (int i = 0; i < a.n_nodes(); ++i) index.emplace(key(a.nodes[static_cast<std::size_t>(i)]), i);
-  std::vector<int> renumber(static_cast<std::size_t>(b.n_nodes()));
-  for (int i = 0; i < b.n_nodes(); ++i) {
-    const mesh::Point3& p = b.nodes[static_cast<std::size_t>(i)];
-    const auto [it, inserted] = index.emplace(key(p), a.n_nodes());
-    if (inserted) a.nodes.push_back(p);
-    renumber[static_cast<std::size_t>(i)] = it->second;
-  }
-  for (auto element : b.elements) {
-    for (int& n : element) n = renumber[static_cast<std::size_t>(n)];
-    a.elements.push_back(element);
-  }
-}
-
 mesh::Mesh<E> box_cell(int level, double water_depth, int n_top, int n_below)
 {
   using namespace mesh::detail;
@@ -294,7 +271,7 @@ Layout enclosing_box(int level, double water_depth)
             n_below = mesh::detail::cells(cell_depth - cylinder_draft, h);
   const int n_cylinder_nodes = l.mesh.n_nodes();
   const mesh::Mesh<E> other = box_cell(level, water_depth, n_top, n_below);
-  append_merging(l.mesh, other, 1e-7);
+  mesh::append_merging(l.mesh, other, 1e-7);
   const int n_merged = n_cylinder_nodes + other.n_nodes() - l.mesh.n_nodes();
   mesh::BoxExtents box;
   box.x_min = -2 * cell_half_x;

@@ -12,7 +12,9 @@
 #include <cfebi/core/error.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
+#include <map>
 #include <type_traits>
 #include <string_view>
 #include <vector>
@@ -102,5 +104,32 @@ struct Mesh {
     return out;
   }
 };
+
+/// Appends b's nodes and elements to a, b's nodes that coincide with a's (coordinates equal up to
+/// round-off, far below `tolerance`: both are rounded to the lattice of spacing `tolerance`)
+/// becoming a's. Boundary faces are not copied: tag the joined mesh's faces afterwards (e.g.
+/// tag_boundary). For cells meshed separately that share faces node for node.
+template <class E>
+void append_merging(Mesh<E>& a, const Mesh<E>& b, double tolerance)
+{
+  CFEBI_REQUIRE(tolerance > 0 && std::isfinite(tolerance), "merge tolerance " << tolerance << " must be positive");
+  using Key = std::array<long long, 3>;
+  auto key = [&](const Point3& p) {
+    return Key{std::llround(p[0] / tolerance), std::llround(p[1] / tolerance), std::llround(p[2] / tolerance)};
+  };
+  std::map<Key, int> index;
+  for (int i = 0; i < a.n_nodes(); ++i) index.emplace(key(a.nodes[static_cast<std::size_t>(i)]), i);
+  std::vector<int> renumber(static_cast<std::size_t>(b.n_nodes()));
+  for (int i = 0; i < b.n_nodes(); ++i) {
+    const Point3& p = b.nodes[static_cast<std::size_t>(i)];
+    const auto [it, inserted] = index.emplace(key(p), a.n_nodes());
+    if (inserted) a.nodes.push_back(p);
+    renumber[static_cast<std::size_t>(i)] = it->second;
+  }
+  for (auto element : b.elements) {
+    for (int& n : element) n = renumber[static_cast<std::size_t>(n)];
+    a.elements.push_back(element);
+  }
+}
 
 }  // namespace cfebi::mesh
