@@ -4,6 +4,8 @@
 //        ./10-catamaran --levels 1,2,3         the convergence table: the same periods at each level
 //                                              (level 2 needs more than 14 GB of memory)
 //        ./10-catamaran --symmetry none        solve the whole (mirror-completed) mesh, not irrep by irrep
+//        ./10-catamaran --threads 1 --memory-limit-gb 2   one frequency at a time, the frontal factors
+//                                              out of core (at most 2 GiB of front in memory): for level 2
 //        ./10-catamaran --headings 24          equally spaced headings over 360° (must include 90°; 1: beam seas only)
 //        ./10-catamaran --axial 1              cells along the pontoons h long (default 3: up to 3 h
 //                                              between the columns' cells; the hydrostatics are the same);
@@ -223,10 +225,18 @@ struct LevelResult {
   std::string symmetry;
 };
 
+/// How the sweep runs (not what it computes): hydro::Study::threads and factor_memory_cap.
+struct Resources {
+  int threads = 0;
+  std::size_t factor_memory_cap = 0;
+};
+
 LevelResult solve_level(int level, double axial, const std::vector<double>& periods, int n_headings,
-                        hydro::SymmetryChoice symmetry)
+                        hydro::SymmetryChoice symmetry, const Resources& resources)
 {
-  const hydro::Study<E> s = make_study(level, axial, periods, n_headings, symmetry, true);
+  hydro::Study<E> s = make_study(level, axial, periods, n_headings, symmetry, true);
+  s.threads = resources.threads;
+  s.factor_memory_cap = resources.factor_memory_cap;
   const hydro::StudyModel<E> model = hydro::prepare_study(s);
   const Structure st = structure_matrices(model);
   const hydro::StudyResult r = hydro::solve_study(s, model);
@@ -301,6 +311,7 @@ int main(int argc, char** argv)
   std::vector<double> axials{3.0};
   int n_headings = 24;
   hydro::SymmetryChoice symmetry = hydro::SymmetryChoice::automatic;
+  Resources resources;
   for (int i = 1; i < argc; ++i) {
     if (!std::strcmp(argv[i], "--csv")) csv = true;
     else if (!std::strcmp(argv[i], "--csv-file") && i + 1 < argc) csv_file = argv[++i];
@@ -312,7 +323,20 @@ int main(int argc, char** argv)
     else if (!std::strcmp(argv[i], "--headings") && i + 1 < argc) n_headings = std::atoi(argv[++i]);
     else if (!std::strcmp(argv[i], "--axial") && i + 1 < argc) axials = parse_list(argv[++i]);
     else if (!std::strcmp(argv[i], "--check") && i + 1 < argc) check = std::atof(argv[++i]);
-    else if (!std::strcmp(argv[i], "--symmetry") && i + 1 < argc) {
+    else if (!std::strcmp(argv[i], "--threads") && i + 1 < argc) {
+      resources.threads = std::atoi(argv[++i]);
+      if (resources.threads < 0) {
+        std::fprintf(stderr, "--threads %d: must be 0 (one per core) or positive\n", resources.threads);
+        return 2;
+      }
+    } else if (!std::strcmp(argv[i], "--memory-limit-gb") && i + 1 < argc) {
+      const double gb = std::atof(argv[++i]);
+      if (!(gb > 0) || !(gb <= 1e6)) {
+        std::fprintf(stderr, "--memory-limit-gb %s: must be a positive number of GiB\n", argv[i]);
+        return 2;
+      }
+      resources.factor_memory_cap = static_cast<std::size_t>(gb * 1073741824.0);
+    } else if (!std::strcmp(argv[i], "--symmetry") && i + 1 < argc) {
       const std::string v = argv[++i];
       if (v == "none") symmetry = hydro::SymmetryChoice::none;
       else if (v == "auto") symmetry = hydro::SymmetryChoice::automatic;
@@ -323,7 +347,7 @@ int main(int argc, char** argv)
     } else {
       std::fprintf(stderr,
                    "usage: %s [--level N | --levels a,b,...] [--periods a,b,...] [--headings n] [--axial r] "
-                   "[--symmetry auto|none] [--csv] [--csv-file path] [--check rel]\n",
+                   "[--symmetry auto|none] [--threads n] [--memory-limit-gb g] [--csv] [--csv-file path] [--check rel]\n",
                    argv[0]);
       return 2;
     }
@@ -362,7 +386,7 @@ int main(int argc, char** argv)
   if (table) std::fprintf(table, "level,axial,period_s,omega,A33_kg,B33_kg_s,X3_re,X3_im,X3_abs,rao_re,rao_im,rao_abs,rao_coupled_abs\n");
   for (int level : levels)
     for (double axial : axials) {
-    results.push_back(solve_level(level, axial, periods, n_headings, symmetry));
+    results.push_back(solve_level(level, axial, periods, n_headings, symmetry, resources));
     const LevelResult& lr = results.back();
     if (table) {
       for (const Row& r : lr.rows)
