@@ -1,4 +1,4 @@
-// Boundary-integral assembly on a box surface S_J (issue 6 item 5): what each frequency costs.
+// Boundary-integral assembly on a box surface S_J: what each frequency costs.
 //
 // Geometry: one box of plan 2 × 2 and draught 1.5, lifted off the seabed, in water of depth
 // d = 4 (finite depth, ν = 1.25, νd = 5) or deep water (ν = 1.25); Quad8 elements of size

@@ -1,6 +1,6 @@
 // Finite-depth Green's function: ns per evaluation of G with its gradient, scalar vs SIMD.
 //
-//  (a) the box mix (issue #3 item 7): every 4×4 Gauss point of every submerged face of a box of
+//  (a) the box mix: every 4×4 Gauss point of every submerged face of a box of
 //      half-width 1.5 and draught 1.5 in water of depth 5, faces cut into 0.25 × 0.25 quadratic
 //      elements, against the element nodes (collocation points), νd = 5. The full mix has
 //      6912 Gauss points × 1417 nodes ≈ 9.8e6 pairs; the benchmark uses every 101st node (all

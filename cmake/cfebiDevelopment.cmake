@@ -20,7 +20,7 @@ endif()
 # compile in half the time of -O2 -g (measured: 126 s against 266 s for a tests/coupled file) and
 # still report file:line. -fexpensive-optimizations brings back GCC's a·b + c → FMA contraction,
 # which plain -O1 leaves out: without it the rounding differs from the Release build's enough to
-# move the accuracy tests (a float LDLᵀ backward error of 1.37e-6 against the issue's 1e-6).
+# move the accuracy tests (a float LDLᵀ backward error of 1.37e-6 against the project's 1e-6).
 if(CFEBI_SANITIZE)
   target_compile_options(cfebi_dev INTERFACE -O1 -fexpensive-optimizations -g1
                                              -fsanitize=address,undefined -fno-omit-frame-pointer

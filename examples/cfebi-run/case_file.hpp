@@ -514,7 +514,7 @@ inline Case parse_case(const std::string& text)
       if (b.mesh_path.empty()) Reader::fail(r.key("mesh"), "is empty");
     } else {
       b.shape = r.string("shape");
-      // required parameters per shape (issue 7; docs/case-file.md)
+      // required parameters per shape (docs/case-file.md)
       std::vector<std::string> required;
       if (b.shape == "hemisphere") required = {"radius"};
       else if (b.shape == "vertical_cylinder") required = {"radius", "draft"};

@@ -1,4 +1,4 @@
-// The exterior Dirichlet-to-Neumann map with the wave Green's functions (issue 6 item 3):
+// The exterior Dirichlet-to-Neumann map with the wave Green's functions:
 // impose an exact outgoing solution on S_J, compute its flux through V⁻¹U, compare with the
 // exact flux. References are closed forms evaluated with the C++ standard library's Bessel
 // functions, independent of cfebi::special.
@@ -162,10 +162,10 @@ TEST_CASE("Deep water, cube-like lifted box: the DtN flux error reaches 1e-3 at 
   const double e2 = bie::dtn_error<element::Quad8>(box, 0.0625, g, nu, exact).relative_error;
   INFO("errors " << e1 << " " << e2 << ", order " << std::log2(e1 / e2));
   CHECK(std::log2(e1 / e2) >= 2.0);
-  CHECK(e2 <= 1e-3);  // issue 6's bar at the finest level (h ≤ min(λ, d)/8 holds: λ = 6.3)
+  CHECK(e2 <= 1e-3);  // the project's bar at the finest level (h ≤ min(λ, d)/8 holds: λ = 6.3)
 }
 
-// Finite depth to the finest levels (issue 6 item 3), now affordable with the tabulated
+// Finite depth to the finest levels, now affordable with the tabulated
 // finite-depth Green's function (green/detail/fd_table.hpp). d = 1, so h ≤ min(λ, d)/8 means
 // h ≤ 0.125 at every ν below; the finest level here is below that on every face. Errors and
 // orders of each level: docs/validation.md (examples/04-box-dtn prints them).

@@ -334,7 +334,7 @@ std::vector<CylinderForces> maccamy_fuchs_sweep(double depth, const std::vector<
 namespace {
 
 // Relative errors of force and moment against max(|ref|, 1 % of the largest |ref| of the sweep
-// at that depth; the rule), the largest |ref| from the whole table (all ka) so that a
+// at that depth; the project's rule), the largest |ref| from the whole table (all ka) so that a
 // partial sweep uses the same floor as the full one.
 struct SweepErrors {
   double force = 0, moment = 0;
@@ -359,7 +359,7 @@ SweepErrors check_sweep(double depth, const std::vector<CylinderForces>& rows)
                 << r.force_ref << " | err " << ef << " | M/(rho g a^3) " << r.moment << " | ref " << r.moment_ref
                 << " | err " << em << " | energy " << r.energy << " | " << r.n_nodes << " nodes | " << r.seconds
                 << " s");
-    // Limit 0.5 %: the target at the default mesh level (measured ≤ 7e-5 at ka = 1).
+    // Limit 0.5 %: the project's target at the default mesh level (measured ≤ 7e-5 at ka = 1).
     CHECK(ef < 5e-3);
     CHECK(em < 5e-3);
     // the energy relation in finite depth (C_g = (ω/2k)(1 + 2kd/sinh 2kd)): the surge/pitch

@@ -112,7 +112,7 @@ TEST_CASE("Floating hemisphere: heave converges to Hulme from level 1 to 2 in th
   // Measured (examples/05-hemisphere --box 1.6, 1927 → 9393 nodes): A 6.9e-4 → 8.9e-5,
   // B 1.4e-4 → 1.2e-4. A factor 4 for an arc refinement 5/3 is order 2.7 (quadratic elements:
   // 3). B is within the table's rounding (5e-5 / 0.3391 = 1.5e-4) at both levels, so only its
-  // size is asserted: 3e-4 is twice that rounding. 1e-3 is the issue's target divided by 10.
+  // size is asserted: 3e-4 is twice that rounding. 1e-3 is the project's target divided by 10.
   CHECK(ea2 < 1e-3);
   CHECK(eb1 < 3e-4);
   CHECK(eb2 < 3e-4);

@@ -286,7 +286,7 @@ double sweep(const Geometry& geo, int level, double grading, bool assert_pitch)
     INFO(describe(ref, c, err));
     for (const auto& [q, e] : err.e) {
       INFO(q << " error " << e);
-      // The issue's bar (≤ 1 %) is for heave and surge; pitch and surge–pitch coupling, more
+      // The project's bar (≤ 1 %) is for heave and surge; pitch and surge–pitch coupling, more
       // sensitive to the edge (their wall datum z n_x and bottom datum x grow toward it), are
       // asserted at 3 % (measured ≤ 1.3 % at level 1, docs/validation.md).
       if (!is_pitch(q)) CHECK(e < 0.01);
@@ -304,7 +304,7 @@ TEST_CASE("Truncated cylinder: heave and surge A, B, X over ka = 0.1 … 2.5, tw
 {
   // In the shallow case pitch hardly radiates near ka = 1.5 (B55 = 5.6e-5 against 2.2e-3 at
   // ka = 0.5) and the pitch errors there are relative to almost nothing: they are reported,
-  // not asserted (the issue's bar is heave and surge).
+  // not asserted (the project's bar is heave and surge).
   const double deep = sweep(deep_geometry, default_level, edge_grading, true);
   const double shallow = sweep(shallow_geometry, default_level, edge_grading, false);
   WARN("largest heave/surge error: d/a = 3: " << deep << ", d/a = 1.5: " << shallow);

@@ -1,5 +1,5 @@
 #pragma once
-// The manufactured problem of issue #2 item 5 (also examples/01-laplace): on [0,1]×[0,1]×[−1,0]
+// The manufactured problem (also examples/01-laplace): on [0,1]×[0,1]×[−1,0]
 // φ = cosh k(z+1) cos(k_x x) cos(k_y y), k_x = 1.1, k_y = 0.6, k² = k_x² + k_y², harmonic, with
 // ∂φ/∂z = ν φ on z = 0 for ν = k tanh k, ∂φ/∂z = 0 on z = −1, the exact flux on the sides.
 #include <cfebi/mesh/mesh.hpp>

@@ -1,4 +1,4 @@
-// The manufactured free-surface problem of issue #2 item 5, solved with Hex20 and Hex27 on
+// The manufactured free-surface problem, solved with Hex20 and Hex27 on
 // uniform, smoothly curved and trapezoidal (non-affine) meshes: observed L2 and H1 rates.
 // Default cases use n = 2, 4 cells per direction (a fraction of a second); [slow] cases go to
 // n = 8 and n = 16. examples/01-laplace prints the full table (docs/examples/01-laplace.md).
@@ -68,7 +68,7 @@ TEMPLATE_TEST_CASE("The manufactured problem converges at L2 rate 3 and H1 rate 
   for (const Kind kind : {Kind::uniform, Kind::curved}) {
     const auto r = observed_rates<E>(kind, 2);
     INFO("mesh kind " << static_cast<int>(kind) << ": L2 rate " << r.l2 << ", H1 rate " << r.h1);
-    // quadratic elements: ‖e‖_L2 = O(h³), |e|_H1 = O(h²); the issue's bounds 2.8 and 1.8 leave
+    // quadratic elements: ‖e‖_L2 = O(h³), |e|_H1 = O(h²); the project's bounds 2.8 and 1.8 leave
     // room for the pre-asymptotic range (measured n = 2 → 4: ≥ 2.93 and ≥ 1.93)
     CHECK(r.l2 >= 2.8);
     CHECK(r.h1 >= 1.8);

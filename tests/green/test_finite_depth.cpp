@@ -81,7 +81,7 @@ void check_reference(FiniteDepthGreen::Tabulation tabulation, int table_stride)
     ref.d_dz = C(row[c_H + 4], row[c_H + 5]);
     ref.d_dzeta = C(row[c_H + 6], row[c_H + 7]);
     const GreenValue<double> h = g->smooth(R, z, zeta);
-    // The bar of issue #3: |ΔG| ≤ 1e−9 max(|G − S|, ν, 1/d), |Δ∇G| ≤ 1e−9 max(|∇(G − S)|, ν², 1/d²).
+    // The project's bar: |ΔG| ≤ 1e−9 max(|G − S|, ν, 1/d), |Δ∇G| ≤ 1e−9 max(|∇(G − S)|, ν², 1/d²).
     const double sv = std::max({std::abs(ref.value), nu, 1.0 / d});
     const double sg = std::max({std::abs(ref.d_dR), std::abs(ref.d_dz), std::abs(ref.d_dzeta), nu * nu, 1.0 / (d * d)});
     const double ev = std::abs(h.value - ref.value) / sv;

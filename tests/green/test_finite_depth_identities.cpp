@@ -132,7 +132,7 @@ TEST_CASE("FiniteDepthGreen is continuous across the switch between integral for
       const GreenValue<double> series = g.series_form(Rs, z, zeta);
       const GreenValue<double> integral = g.integral_form(Rs, z, zeta);
       INFO("nu = " << c.nu << " d = " << d << " R_s = " << Rs << " z = " << z << " zeta = " << zeta);
-      // jump ≤ 1e-9 relative (issue #3 item 6), measured on G and each gradient component
+      // jump ≤ 1e-9 relative, measured on G and each gradient component
       const double sv = std::max({std::abs(at.value), c.nu, 1 / d});
       const double sg = std::max({std::abs(at.d_dR), std::abs(at.d_dz), std::abs(at.d_dzeta), c.nu * c.nu, 1 / (d * d)});
       CHECK(std::abs(below.value - at.value) <= 1e-9 * sv);

@@ -29,7 +29,7 @@ std::vector<std::vector<double>> table_2d(const std::string& name, std::size_t n
 }
 
 // Measured error below 1e-15 (docs/accuracy.md); 1e-13 leaves room for libm differences and is
-// 10⁴ below the issue's bar 1e-9.
+// 10⁴ below the project's bar 1e-9.
 constexpr double table_tolerance = 1e-13;
 
 double gradient_norm(const GreenValue<double>& v) { return std::hypot(std::abs(v.d_dR), std::abs(v.d_dz), std::abs(v.d_dzeta)); }
@@ -207,7 +207,7 @@ TEST_CASE("FiniteDepthGreen2D matches the mpmath table (series and integral form
     const FiniteDepthGreen2D g(nu, d);
     const C gs(row[5], row[6]), gx(row[7], row[8]), gz(row[9], row[10]), gzeta(row[11], row[12]);
     const GreenValue<double> v = g.smooth(X, z, zeta);
-    // the issue's scales: max(|G − S|, ν, 1/d) and max(|∇(G − S)|, ν², 1/d²)
+    // the project's scales: max(|G − S|, ν, 1/d) and max(|∇(G − S)|, ν², 1/d²)
     const double scale_v = std::max({std::abs(gs), nu, 1.0 / d});
     const double scale_g = std::max({std::hypot(std::abs(gx), std::abs(gz), std::abs(gzeta)), nu * nu, 1.0 / (d * d)});
     const double e_value = std::abs(v.value - gs) / scale_v;
@@ -216,7 +216,7 @@ TEST_CASE("FiniteDepthGreen2D matches the mpmath table (series and integral form
     worst_gradient = std::max(worst_gradient, e_gradient);
     INFO("nu = " << nu << " d = " << d << " X = " << X << " z = " << z << " zeta = " << zeta << ": value error "
                  << e_value << ", gradient error " << e_gradient);
-    // the issue's bar: 1e-9 of those scales (the measured maximum is in docs/accuracy.md)
+    // the project's bar: 1e-9 of those scales (the measured maximum is in docs/accuracy.md)
     CHECK(e_value <= 1e-9);
     CHECK(e_gradient <= 1e-9);
   }
@@ -290,7 +290,7 @@ TEST_CASE("FiniteDepthGreen2D is continuous across the switch at |x - xi| = d/2"
           const double sg = std::max({gradient_norm(a), c.nu * c.nu, 1.0 / (d * d)});
           INFO("nu = " << c.nu << " d = " << d << " R = " << R << " z = " << z << " zeta = " << zeta << " jumps "
                        << std::abs(a.value - b.value) / sv << " " << std::abs(a.d_dR - b.d_dR) / sg);
-          // the issue's bar for a jump between forms: 1e-9 relative
+          // the project's bar for a jump between forms: 1e-9 relative
           CHECK(std::abs(a.value - b.value) <= 1e-9 * sv);
           CHECK(std::abs(a.d_dR - b.d_dR) <= 1e-9 * sg);
           CHECK(std::abs(a.d_dz - b.d_dz) <= 1e-9 * sg);

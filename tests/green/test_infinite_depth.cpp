@@ -30,7 +30,7 @@ std::vector<std::vector<double>> deep_table(const std::string& name)
 }
 
 // 17-digit references and an evaluation whose measured error is below 1e-15 (docs/accuracy.md):
-// 1e-13 leaves room for libm and compiler differences and is still 10⁴ below the issue's bar 1e-9.
+// 1e-13 leaves room for libm and compiler differences and is still 10⁴ below the project's bar 1e-9.
 constexpr double table_tolerance = 1e-13;
 
 double gradient_norm(const GreenValue<double>& v) { return std::hypot(std::abs(v.d_dR), std::abs(v.d_dz), std::abs(v.d_dzeta)); }
@@ -183,7 +183,7 @@ TEST_CASE("InfiniteDepthGreen is continuous across its internal switches", "[gre
   };
   const double up = std::numeric_limits<double>::infinity();
   // X = 1/4: moment expansion below, Gauss panels above. One ulp apart the forms must agree to
-  // rounding; the issue's bar for a jump is 1e-9 relative.
+  // rounding; the project's bar for a jump is 1e-9 relative.
   for (const double a : {0.0, 1e-6, 0.3, 1.0, 2.5, 49.0}) {
     const double x = 0.25;
     INFO("a = " << a);

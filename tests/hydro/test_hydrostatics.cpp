@@ -75,8 +75,8 @@ TEMPLATE_TEST_CASE("hydrostatics of curved bodies converge at fourth order to th
   INFO("level 3: V " << e3.volume << " A " << e3.area << " zB " << e3.zb << " Ixx " << e3.ixx);
   const double order = std::log(e1.volume / e3.volume) / std::log(double(arcs3) / arcs1);
   INFO("observed order of the volume " << order);
-  CHECK(order >= 3.5);  // issue #5: quadratic geometry, O(h^4) measured
-  CHECK(e1.worst() <= 1e-4);  // issue #5 targets; the Hex20 hemisphere with the default
+  CHECK(order >= 3.5);  // quadratic geometry, O(h^4) measured
+  CHECK(e1.worst() <= 1e-4);  // the project's targets; the Hex20 hemisphere with the default
   CHECK(e3.worst() <= 1e-6);  // mean-preserving fit: V 2.47e-5 and 8.16e-7 measured
 }
 

@@ -59,7 +59,7 @@ TEST_CASE("Duffy rules integrate 1/r over a rectangle from a corner, an edge and
   const double exact = rectangle_integral(a, b, point[0], point[1]);
   INFO("p = (" << point[0] << ", " << point[1] << ")");
   // 1/r needs one radial point (the transformed integrand does not depend on u); 16 angular
-  // points leave ≤ 4e-14 (measured), 1e-12 is the issue's requirement
+  // points leave ≤ 4e-14 (measured), 1e-12 is the project's requirement
   CHECK(cfebi::test::relative_error(duffy_rectangle<1, 16>(a, b, point[0], point[1]), exact) <= 1e-12);
   CHECK(cfebi::test::relative_error(duffy_rectangle<4, 20>(a, b, point[0], point[1]), exact) <= 1e-13);
 }

@@ -1,4 +1,4 @@
-"""Cross-check of tests/data/green_finite_depth.csv by the *other* form (issue #3 item 3).
+"""Cross-check of tests/data/green_finite_depth.csv by the *other* form.
 
 green_finite_depth.py computes each row by one form (column `form`: 1 = series, 2 = integral
 form) and only 252 rows (form 3) by both. This script takes the stored rows of forms 1 and 2

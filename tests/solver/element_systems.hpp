@@ -136,7 +136,7 @@ double backward_error(const solver::Matrix<Scalar>& a, const solver::Matrix<Scal
   return worst;
 }
 
-/// The tolerance on the backward error: 1e-14 in double, 1e-6 in float (issue #4). Both are
+/// The tolerance on the backward error: 1e-14 in double, 1e-6 in float. Both are
 /// about 100 unit round-offs, room for the growth a threshold-pivoted elimination allows.
 template <class Scalar>
 constexpr double backward_tolerance()

@@ -19,7 +19,7 @@ using cfebi::test::ErrorStats;
 
 namespace {
 
-// The bar of issue #3: max relative error 1e-14 (absolute on the amplitude scale near zeros).
+// The project's bar: max relative error 1e-14 (absolute on the amplitude scale near zeros).
 constexpr double bar = 1e-14;
 constexpr double smallest_normal = std::numeric_limits<double>::min();
 const std::vector<double> edges{0.0, 1e-3, 2.0, 8.0, 10.0, 100.0, 1e4, 1e7};

@@ -31,7 +31,7 @@ TEST_CASE("wavenumber and evanescent wavenumbers match mpmath for nu*d from 1e-6
       const double error = std::abs(got - expected) / expected;
       (m == 0 ? worst_k : worst_km) = std::max(m == 0 ? worst_k : worst_km, error);
       INFO("a = " << a << ", m = " << m << ", depth = " << depth);
-      // The issue's bar, 1e-15 relative (4.5 ulp): the roots are well conditioned (file comment
+      // The project's bar, 1e-15 relative (4.5 ulp): the roots are well conditioned (file comment
       // of dispersion.hpp) and ν = a/d itself carries up to ½ ulp.
       CFEBI_CHECK_CLOSE(got, expected, 1e-15, 0.0);
     }

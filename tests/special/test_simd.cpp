@@ -239,7 +239,7 @@ TEST_CASE("batch special functions: NaN propagates lane-wise, limits at 0 and in
 TEST_CASE("batch K0, K1, I0, J0, J1, Y0, Y1 match the mpmath tables to 1e-14 (" CFEBI_SIMD_LABEL ")",
           "[special][simd][reference]" CFEBI_SIMD_TAG)
 {
-  // Same bar and measure as the scalar reference test (issue #3: 1e-14).
+  // Same bar and measure as the scalar reference test (1e-14).
   const auto ik = cfebi::test::read_table("special_bessel_ik.csv");
   const auto jy = cfebi::test::read_table("special_bessel_jy.csv");
   auto run = [](const cfebi::test::Table& t, const char* column, auto f, const char* env_column, double first_zero) {

@@ -274,7 +274,7 @@ int main(int argc, char** argv)
     } else if (a == "--energy" && i + 1 < argc) {
       // a body of revolution about z: X3 does not depend on β, X1 = X1(0) cos β, so the energy
       // relation B_ij = k/(8πρgC_g) ∫ X_i X_j* dβ gives B33 = k|X3|²/(4ρgC_g), B11 = k|X1|²/(8ρgC_g)
-      // relative to max(|B|, 1 % of its largest value over the sweep) (issue 7's error rule)
+      // relative to max(|B|, 1 % of its largest value over the sweep) (the project's error rule)
       const double tol = std::atof(argv[++i]);
       const double g = r["g"].get<double>();
       for (const auto& [name, mode, share] : {std::tuple{"B33", 2, 4.0}, std::tuple{"B11", 0, 8.0}}) {

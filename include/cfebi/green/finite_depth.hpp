@@ -11,8 +11,8 @@
 ///
 /// Forms (an internal choice; all meet the accuracy bar, docs/accuracy.md):
 ///  * νd ≤ 16 and R ≤ d (default): per-frequency Chebyshev tables (detail/fd_table.hpp), built
-///    on first use (≈ 17–20 ms), within 2.6e−10 of the bar's scale; per G + ∇G on the box mix of
-///    issue #3 ≈ 140–160 ns point by point, ≈ 60 ns by evaluate_many (finite_depth_batch.hpp);
+///    on first use, within 2.6e−10 of the bar's scale (their cost, point by point and by
+///    evaluate_many of finite_depth_batch.hpp: docs/performance.md);
 ///  * otherwise R ≥ R_s = min(d/4, 24/ν): the eigenfunction series (detail/fd_series.hpp);
 ///  * otherwise R < R_s: the integral form with the deep-water term split off (detail/fd_integral.hpp).
 /// FiniteDepthGreen(ν, d, Tabulation::none) uses only the last two.

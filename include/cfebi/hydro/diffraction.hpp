@@ -614,7 +614,7 @@ inline double energy_relation_error(const FrequencyResult& r, double length = 1.
 }
 
 /// max over headings and modes of |X − X^H| / max(|X|, floor · max |X|) on the non-dimensional
-/// forces (floor = 1 %: the relative-error rule).
+/// forces (floor = 1 %: the project's relative-error rule).
 inline double haskind_error(const FrequencyResult& r, double length = 1.0, double floor = 0.01)
 {
   const Eigen::MatrixXcd x = nondimensional_excitation(r.excitation, length);
