@@ -778,7 +778,7 @@ int run(const Options& opt)
   if (opt.resume)
     std::fprintf(stderr, "cfebi-run: --resume: %zu of %zu frequencies saved in %s, %zu to solve\n", freq.size() - global.size(),
                  freq.size(), cfebi_run::partial_dir(dir).string().c_str(), global.size());
-  Progress progress(freq, hydro::detail::sweep_threads(study.threads), static_cast<int>(freq.size() - global.size()));
+  Progress progress(freq, hydro::sweep_threads(study.threads), static_cast<int>(freq.size() - global.size()));
   hydro::StudyResult solved;
   if (!sweep.frequencies.empty()) {
     try {

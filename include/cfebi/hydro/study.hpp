@@ -360,17 +360,14 @@ StudyModel<E> prepare_study(const Study<E>& s)
   return out;
 }
 
-namespace detail {
-
-/// Study::threads as a count: 0 means one per hardware thread.
+/// Study::threads as a count of threads: 0 means one per hardware thread (the sweep uses at most
+/// one per frequency).
 inline std::size_t sweep_threads(int threads)
 {
   CFEBI_REQUIRE(threads >= 0, "threads = " << threads << " must be 0 (one per core) or positive");
   if (threads > 0) return static_cast<std::size_t>(threads);
   return std::max(1u, std::thread::hardware_concurrency());
 }
-
-}  // namespace detail
 
 /// One solved frequency, as the sweep's callback sees it: references into the result being
 /// filled, valid during the call (pressures and field null unless the study asks for them).
@@ -445,7 +442,7 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const Swe
         }
       }
     };
-    const std::size_t n_threads = std::min<std::size_t>(nf, detail::sweep_threads(s.threads));
+    const std::size_t n_threads = std::min<std::size_t>(nf, sweep_threads(s.threads));
     if (n_threads <= 1) {
       work();
     } else {
