@@ -65,6 +65,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include <unistd.h>
@@ -103,6 +104,22 @@ struct Options {
 const char* usage =
     "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N] [--memory-limit-gb G] [--resume]\n";
 
+/// v as a number of type T (std::stoi, std::stod) when all of it is one; nullopt otherwise.
+template <class T>
+std::optional<T> whole(const std::string& v)
+{
+  std::size_t used = 0;
+  T x{};
+  try {
+    if constexpr (std::is_same_v<T, int>) x = std::stoi(v, &used);
+    else x = std::stod(v, &used);
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+  if (used != v.size()) return std::nullopt;
+  return x;
+}
+
 Options parse_command_line(int argc, char** argv)
 {
   Options o;
@@ -120,53 +137,27 @@ Options parse_command_line(int argc, char** argv)
     else if (a == "--write-mesh") o.write_mesh = value();
     else if (a == "--mesh-level") {
       const std::string v = value();
-      std::size_t used = 0;
-      int l = 0;
-      try {
-        l = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || l < 1 || l > 5) throw CaseError("command line: --mesh-level " + v + ": must be 1 to 5");
-      o.mesh_level = l;
+      const auto l = whole<int>(v);
+      if (!l || *l < 1 || *l > 5) throw CaseError("command line: --mesh-level " + v + ": must be 1 to 5");
+      o.mesh_level = *l;
     } else if (a == "--threads") {
       const std::string v = value();
-      std::size_t used = 0;
-      int t = -1;
-      try {
-        t = std::stoi(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || t < 0 || t > 4096)
-        throw CaseError("command line: --threads " + v + ": must be 0 (one per core) to 4096");
-      o.threads = t;
+      const auto t = whole<int>(v);
+      if (!t || *t < 0 || *t > 4096) throw CaseError("command line: --threads " + v + ": must be 0 (one per core) to 4096");
+      o.threads = *t;
     } else if (a == "--memory-limit-gb") {
       const std::string v = value();
-      std::size_t used = 0;
-      double g = 0;
-      try {
-        g = std::stod(v, &used);
-      } catch (const std::exception&) {
-        used = 0;
-      }
-      if (used != v.size() || !(g > 0) || !(g <= 1e6))
+      const auto g = whole<double>(v);
+      if (!g || !(*g > 0) || !(*g <= 1e6))
         throw CaseError("command line: --memory-limit-gb " + v + ": must be a positive number of GiB (at most 1e6)");
-      o.memory_limit_gb = g;
+      o.memory_limit_gb = *g;
     } else if (a == "--depth") {
       const std::string v = value();
       if (v == "inf" || v == "infinite") o.depth = cfebi_run::infinite_depth;
       else {
-        std::size_t used = 0;
-        double d = 0;
-        try {
-          d = std::stod(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || !(d > 0) || !std::isfinite(d))
-          throw CaseError("command line: --depth " + v + ": must be a positive number or inf");
-        o.depth = d;
+        const auto d = whole<double>(v);
+        if (!d || !(*d > 0) || !std::isfinite(*d)) throw CaseError("command line: --depth " + v + ": must be a positive number or inf");
+        o.depth = *d;
       }
     } else if (a == "-h" || a == "--help") {
       std::fputs(usage, stdout);
