@@ -41,6 +41,7 @@
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/green/finite_depth.hpp>
+#include <cfebi/hydro/automatic_mesh.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
 #include <cfebi/hydro/symmetric_system.hpp>
@@ -165,16 +166,6 @@ mesh::ShapeOptions cylinder_options(int level, double grading)
   return o;
 }
 
-bie::Box box_of(const mesh::BoxExtents& b)
-{
-  return {0.5 * (b.x_min + b.x_max),
-          0.5 * (b.y_min + b.y_max),
-          0.5 * (b.x_max - b.x_min),
-          0.5 * (b.y_max - b.y_min),
-          -b.bottom,
-          b.on_seabed};
-}
-
 // (a) Each cylinder in its automatic box (3a × 3a, depth T + a/2 = 1.5a; boxes 1a apart), as
 // tests/coupled/test_truncated_cylinder_array.cpp: placed with its body id, joined by combine.
 Layout separate_boxes(int level, double grading)
@@ -186,7 +177,7 @@ Layout separate_boxes(int level, double grading)
   for (const auto& [x, y] : triangle()) {
     o.placement = {x, y, 0.0, b++};
     parts.push_back(mesh::truncated_cylinder<Hex>(radius, draft, o));
-    l.boxes.push_back(box_of(parts.back().box));
+    l.boxes.push_back(hydro::box_of(parts.back().box));
     l.reference_points.push_back({x, y, 0.0});
   }
   l.mesh = mesh::combine(parts);
@@ -248,7 +239,7 @@ Layout enclosing_box(int level, double grading)
   box.y_min = c[0][1] - half_y;
   box.y_max = c[2][1] + half_y;
   box.bottom = -box_depth;
-  l.boxes.push_back(box_of(box));
+  l.boxes.push_back(hydro::box_of(box));
 
   // the cells' z spacing: the nodes on a vertical edge of cell 0's box (corners and mid-edge nodes
   // alternate, so every other one is a cell boundary)

@@ -53,6 +53,7 @@
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/core/constants.hpp>
 #include <cfebi/element/hex20.hpp>
+#include <cfebi/hydro/automatic_mesh.hpp>
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/mesh/block_mesher.hpp>
 #include <cfebi/mesh/quality.hpp>
@@ -138,16 +139,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0)
 double cpu_seconds_since(std::clock_t c0)
 {
   return static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
-}
-
-bie::Box box_of(const mesh::BoxExtents& b)
-{
-  return {0.5 * (b.x_min + b.x_max),
-          0.5 * (b.y_min + b.y_max),
-          0.5 * (b.x_max - b.x_min),
-          0.5 * (b.y_max - b.y_min),
-          -b.bottom,
-          b.on_seabed};
 }
 
 /// The irregular frequencies of the boxes within 5 % of ω, as "box (m,n) ω …" (every class:
@@ -297,7 +288,7 @@ Layout enclosing_box(int level, double water_depth)
   mesh::check_conforming(l.mesh);
   mesh::check_box_faces(l.mesh);
   mesh::check_boxes_pierce(l.mesh);
-  l.boxes.push_back(box_of(box));
+  l.boxes.push_back(hydro::box_of(box));
   return l;
 }
 
@@ -446,7 +437,7 @@ LevelRun solve_level(int level, double depth, const std::vector<double>& omegas,
   out.per_frequency_s = r.timing.sweep_s / static_cast<double>(omegas.size());
   out.cpu_s = cpu_seconds_since(c0);
   out.symmetry = std::string(hydro::to_string(r.symmetry));
-  for (const auto& b : s.bodies) out.boxes.push_back(box_of(b.mesh.box));
+  for (const auto& b : s.bodies) out.boxes.push_back(hydro::box_of(b.mesh.box));
   out.results = r.results;
   for (const auto& fr : r.results) out.ids.push_back(identities(fr));
   out.hydrostatics = model.hydrostatics;
@@ -522,7 +513,7 @@ ResponseRun solve_responses(int level, double depth, std::vector<double> omegas,
   hydro::StudyModel<E> model = hydro::prepare_study(s);
   out.i55 = model.motion_model.mass(box_pitch, box_pitch);
   out.c55 = model.motion_model.restoring(box_pitch, box_pitch);
-  for (const auto& b : s.bodies) out.boxes.push_back(box_of(b.mesh.box));
+  for (const auto& b : s.bodies) out.boxes.push_back(hydro::box_of(b.mesh.box));
   hydro::StudyResult r = hydro::solve_study(s, model);
   out.setup_s = r.timing.setup_s;
   out.per_frequency_s = r.timing.sweep_s / static_cast<double>(omegas.size());

@@ -36,6 +36,14 @@
 
 namespace cfebi::hydro {
 
+/// The box of a generated body mesh (mesh::BodyMesh::box, the whole box even for a half or quarter
+/// mesh) as the irregular-frequency predictor and the boundary integral describe it.
+inline bie::Box box_of(const mesh::BoxExtents& b)
+{
+  return {0.5 * (b.x_min + b.x_max), 0.5 * (b.y_min + b.y_max), 0.5 * (b.x_max - b.x_min),
+          0.5 * (b.y_max - b.y_min), -b.bottom, b.on_seabed};
+}
+
 struct AutomaticBoxOptions {
   double min_gap = 0.5;     ///< smallest clearance box − body, in body sizes max(half_x, half_y, draft)
   double max_gap = 1.5;     ///< largest clearance tried
