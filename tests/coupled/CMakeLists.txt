@@ -19,3 +19,4 @@ set_tests_properties(coupled.failtest.composition_2 PROPERTIES
   PASS_REGULAR_EXPRESSION "Symmetry must be a symmetry group")
 cfebi_add_test(test_study SOURCES test_study.cpp)
 cfebi_add_test(test_symmetric_system SOURCES test_symmetric_system.cpp)
+cfebi_add_test(test_drift SOURCES test_drift.cpp)

@@ -2,8 +2,8 @@
 /// \file
 /// A study: water, bodies, frequencies and headings solved as one sweep into one result — added
 /// mass, damping and exciting forces (direct and Haskind) of every mode, the motions of the free
-/// bodies, and on request the body pressures and the wave field (docs/theory.md "Frequencies,
-/// modes and equations of motion").
+/// bodies, and on request the body pressures, the wave field and the mean drift forces
+/// (docs/theory.md "Frequencies, modes and equations of motion", "Mean drift forces").
 ///
 /// A body is a mesh part in its own box (mesh::BodyMesh from the shape generators or a gmsh file),
 /// its reference point, its mass properties, fixed or free, its generalised modes and its external
@@ -34,6 +34,7 @@
 #include <cfebi/green/infinite_depth.hpp>
 #include <cfebi/hydro/coupled_system.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/drift.hpp>
 #include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
 #include <cfebi/hydro/modes.hpp>
@@ -124,6 +125,7 @@ struct Study {
   std::vector<Coupling> couplings;
   SymmetryChoice symmetry = SymmetryChoice::automatic;
   bool pressures = false;                  ///< also the body pressures of every frequency
+  bool drift = false;                      ///< also the mean drift forces (hydro/drift.hpp), both methods
   std::vector<mesh::Point3> field_points;  ///< also the wave field there (hydro::FluidField)
   /// Threads of the sweep over frequencies (0: std::thread::hardware_concurrency()). Each thread
   /// solves whole frequencies on the shared, read-only setup; results do not depend on it.
@@ -161,6 +163,7 @@ struct StudyResult {
   std::vector<FrequencyResult> results;    ///< per frequency
   std::vector<Eigen::MatrixXcd> motions;   ///< per frequency: n_headings × n_modes, per unit wave amplitude
   std::vector<BodyPressures> pressures;    ///< per frequency, when asked
+  std::vector<DriftForces> drift;          ///< per frequency, when asked
   std::vector<FieldValues> field;          ///< per frequency, when asked
   int n_nodes = 0, n_jump_nodes = 0;      ///< of the whole problem (the potentials' numbering)
   int n_solved_nodes = 0;                  ///< of the mesh each irrep is solved on (n_nodes without symmetry)
@@ -378,6 +381,7 @@ struct SolvedFrequency {
   const Eigen::MatrixXcd& motions;
   const BodyPressures* pressures = nullptr;
   const FieldValues* field = nullptr;
+  const DriftForces* drift = nullptr;
 };
 
 /// Called once per solved frequency (to report progress, or to save it as soon as it is done).
@@ -409,6 +413,7 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const Swe
     out.results.resize(nf);
     out.motions.resize(nf);
     if (s.pressures) out.pressures.resize(nf);
+    if (s.drift) out.drift.resize(nf);
     if (!s.field_points.empty()) out.field.resize(nf);
     out.timing.frequency_s.assign(nf, 0.0);
     // Frequencies are independent: each worker takes the next one and writes only its slots; the
@@ -428,13 +433,15 @@ StudyResult solve_study(const Study<E>& s, const StudyModel<E>& model, const Swe
           const FrequencyResult& r = out.results[i];
           out.motions[i] = solve_motions(mm, r);
           if (s.pressures) out.pressures[i] = body_pressures(system.mesh(), r);
+          if (s.drift) out.drift[i] = drift_forces(system.mesh(), system.surface(), r, out.motions[i], model.hydrostatics);
           if (!s.field_points.empty())
             out.field[i] = FluidField<E>(system.mesh(), system.surface()).evaluate(r, g, s.field_points);
           out.timing.frequency_s[i] = since(t);
           const std::lock_guard lock(report);
           if (on_solved)
             on_solved({static_cast<int>(i), out.timing.frequency_s[i], r, out.motions[i],
-                       s.pressures ? &out.pressures[i] : nullptr, s.field_points.empty() ? nullptr : &out.field[i]});
+                       s.pressures ? &out.pressures[i] : nullptr, s.field_points.empty() ? nullptr : &out.field[i],
+                       s.drift ? &out.drift[i] : nullptr});
         } catch (...) {
           const std::lock_guard lock(report);
           if (!failure) failure = std::current_exception();
