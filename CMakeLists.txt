@@ -11,6 +11,7 @@ endif()
 option(CFEBI_BUILD_TESTS    "Build the Catch2 test suite"        ${CFEBI_TOP_LEVEL})
 option(CFEBI_BUILD_BENCH    "Build the Google Benchmark kernels" ${CFEBI_TOP_LEVEL})
 option(CFEBI_BUILD_EXAMPLES "Build the examples and cfebi-run"   ${CFEBI_TOP_LEVEL})
+option(CFEBI_BUILD_PYTHON   "Build the Python module (pybind11)" ${CFEBI_TOP_LEVEL})
 option(CFEBI_NATIVE         "Compile tests/bench/examples with -march=native" ON)
 option(CFEBI_SANITIZE       "Compile tests/examples with ASan+UBSan" OFF)
 option(CFEBI_FUZZ           "Build the libFuzzer harnesses of tests/fuzz (clang++ only)" OFF)
@@ -46,7 +47,7 @@ install(FILES ${PROJECT_BINARY_DIR}/cfebiConfig.cmake ${PROJECT_BINARY_DIR}/cfeb
 
 # ---------------------------------------------------------------------------------------------
 # Developer targets: warnings, -march, sanitizers live here, never on the library target.
-if(CFEBI_BUILD_TESTS OR CFEBI_BUILD_BENCH OR CFEBI_BUILD_EXAMPLES)
+if(CFEBI_BUILD_TESTS OR CFEBI_BUILD_BENCH OR CFEBI_BUILD_EXAMPLES OR CFEBI_BUILD_PYTHON)
   include(cmake/cfebiDevelopment.cmake)
 endif()
 if(CFEBI_BUILD_TESTS)
@@ -61,4 +62,10 @@ if(CFEBI_BUILD_EXAMPLES)
     enable_testing()
   endif()
   add_subdirectory(examples)
+endif()
+if(CFEBI_BUILD_PYTHON)
+  if(CFEBI_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(python)   # docs/python.md; skipped without pybind11
 endif()
