@@ -11,10 +11,16 @@ endif()
 option(CFEBI_BUILD_TESTS    "Build the Catch2 test suite"        ${CFEBI_TOP_LEVEL})
 option(CFEBI_BUILD_BENCH    "Build the Google Benchmark kernels" ${CFEBI_TOP_LEVEL})
 option(CFEBI_BUILD_EXAMPLES "Build the examples and cfebi-run"   ${CFEBI_TOP_LEVEL})
-option(CFEBI_BUILD_PYTHON   "Build the Python module (pybind11)" ${CFEBI_TOP_LEVEL})
 option(CFEBI_NATIVE         "Compile tests/bench/examples with -march=native" ON)
 option(CFEBI_SANITIZE       "Compile tests/examples with ASan+UBSan" OFF)
 option(CFEBI_FUZZ           "Build the libFuzzer harnesses of tests/fuzz (clang++ only)" OFF)
+# The Python module (docs/python.md) reads the case through examples/cfebi-run's headers; not in
+# sanitizer or fuzzing builds (an instrumented extension cannot load into an uninstrumented python).
+set(cfebi_python_default ${CFEBI_TOP_LEVEL})
+if(CFEBI_SANITIZE OR CFEBI_FUZZ OR NOT CFEBI_BUILD_EXAMPLES)
+  set(cfebi_python_default OFF)
+endif()
+option(CFEBI_BUILD_PYTHON   "Build the Python module (pybind11, docs/python.md)" ${cfebi_python_default})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(xsimd 8 REQUIRED)

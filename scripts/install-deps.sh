@@ -2,7 +2,9 @@
 # Installs the Debian 12 packages cfebi needs, only those that are missing.
 set -euo pipefail
 packages=(cmake make g++ libeigen3-dev libxsimd-dev catch2 libbenchmark-dev
-          nlohmann-json3-dev libsuitesparse-dev python3 python3-mpmath)
+          nlohmann-json3-dev libsuitesparse-dev python3 python3-mpmath
+          pybind11-dev python3-dev python3-numpy python3-xarray python3-netcdf4 python3-pytest
+          python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

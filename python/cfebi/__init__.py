@@ -32,7 +32,9 @@ def _case_text(case):
     path = os.fspath(case)
     with open(path, encoding="utf-8") as f:
         text = f.read()
-    return text, os.path.dirname(os.path.abspath(path))
+    # the folder as cfebi-run makes it (std::filesystem::absolute, not normalised), so that
+    # messages naming a mesh path are the same text
+    return text, os.path.dirname(os.path.join(os.getcwd(), path))
 
 
 def _warn(lines):

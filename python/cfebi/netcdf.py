@@ -32,8 +32,8 @@ def merge_complex_values(ds):
         if "complex" in v.dims:
             merged = v.sel(complex="re") + 1j * v.sel(complex="im")
             merged.attrs = dict(v.attrs)
-            ds[name] = merged.drop_vars("complex")
-    return ds.drop_vars("complex")
+            ds[name] = merged.drop_vars("complex", errors="ignore")
+    return ds.drop_vars("complex", errors="ignore")
 
 
 def to_netcdf(ds, path, **kwargs):

@@ -12,9 +12,7 @@
 // polled here rather than called from the sweep's threads.
 
 #include "case_study.hpp"
-
-#include <cfebi/green/finite_depth.hpp>
-#include <cfebi/green/infinite_depth.hpp>
+#include "green_points.hpp"
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
@@ -243,7 +241,7 @@ py::dict case_mesh(const std::string& text, const std::string& case_dir)
 }
 
 /// G, ∂G/∂R, ∂G/∂z, ∂G/∂ζ at the points (R[i], z[i], zeta[i]) of three 1-D arrays of one length:
-/// a (4, n) complex array.
+/// a (4, n) complex array. A point outside the water raises ValueError (the kernel's own check).
 template <class Green>
 py::array_t<std::complex<double>> evaluate(const Green& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& R,
                                            const py::array_t<double, py::array::c_style | py::array::forcecast>& z,
@@ -253,24 +251,11 @@ py::array_t<std::complex<double>> evaluate(const Green& g, const py::array_t<dou
     throw py::value_error("evaluate: R, z, zeta must be 1-D arrays of one length");
   const py::ssize_t n = R.shape(0);
   py::array_t<std::complex<double>> out({py::ssize_t{4}, n});
-  auto o = out.mutable_unchecked<2>();
-  const auto r = R.unchecked<1>(), zz = z.unchecked<1>(), s = zeta.unchecked<1>();
-  std::exception_ptr failure;
+  std::complex<double>* o = out.mutable_data();
   {
     py::gil_scoped_release no_gil;
-    try {
-      for (py::ssize_t i = 0; i < n; ++i) {
-        const cfebi::green::GreenValue<double> v = g.evaluate(r(i), zz(i), s(i));
-        o(0, i) = v.value;
-        o(1, i) = v.d_dR;
-        o(2, i) = v.d_dz;
-        o(3, i) = v.d_dzeta;
-      }
-    } catch (...) {
-      failure = std::current_exception();
-    }
+    cfebi_python::evaluate_points(g, R.data(), z.data(), zeta.data(), n, o);
   }
-  if (failure) rethrow(failure);
   return out;
 }
 
@@ -283,13 +268,13 @@ PYBIND11_MODULE(_cfebi, m)
         "Solves the case (JSON text of docs/case-file.md); a dict of arrays.");
   m.def("case_mesh", &case_mesh, "case_text"_a, "case_dir"_a, "The case's mesh (all bodies in their boxes) as arrays.");
   py::class_<cfebi::green::FiniteDepthGreen>(m, "FiniteDepthGreen")
-      .def(py::init<double, double>(), "nu"_a, "depth"_a)
+      .def(py::init(&cfebi_python::finite_depth_green), "nu"_a, "depth"_a)
       .def_property_readonly("nu", &cfebi::green::FiniteDepthGreen::nu)
       .def_property_readonly("depth", &cfebi::green::FiniteDepthGreen::depth)
       .def_property_readonly("wavenumber", &cfebi::green::FiniteDepthGreen::wavenumber)
       .def("evaluate", &evaluate<cfebi::green::FiniteDepthGreen>, "R"_a, "z"_a, "zeta"_a);
   py::class_<cfebi::green::InfiniteDepthGreen>(m, "InfiniteDepthGreen")
-      .def(py::init<double>(), "nu"_a)
+      .def(py::init(&cfebi_python::infinite_depth_green), "nu"_a)
       .def_property_readonly("nu", &cfebi::green::InfiniteDepthGreen::nu)
       .def("evaluate", &evaluate<cfebi::green::InfiniteDepthGreen>, "R"_a, "z"_a, "zeta"_a);
 }

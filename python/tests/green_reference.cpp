@@ -1,23 +1,34 @@
 // The C++ side of tests/test_green.py: reads "finite NU DEPTH" or "deep NU" and then points
 // "R z zeta" from stdin, and prints G, ∂G/∂R, ∂G/∂z, ∂G/∂ζ of each point (re, im of each) in
-// hexadecimal floating point (%a), which Python reads back exactly (float.fromhex).
+// hexadecimal floating point (%a), which Python reads back exactly (float.fromhex). It evaluates
+// through the object the module links (src/green_points.hpp).
 
-#include <cfebi/green/finite_depth.hpp>
-#include <cfebi/green/infinite_depth.hpp>
+#include "green_points.hpp"
 
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 namespace {
 
 template <class Green>
 void print_values(const Green& g)
 {
-  double R = 0, z = 0, zeta = 0;
-  while (std::cin >> R >> z >> zeta) {
-    const cfebi::green::GreenValue<double> v = g.evaluate(R, z, zeta);
-    for (const auto& c : {v.value, v.d_dR, v.d_dz, v.d_dzeta}) std::printf("%a %a ", c.real(), c.imag());
+  std::vector<double> R, z, zeta;
+  for (double a = 0, b = 0, c = 0; std::cin >> a >> b >> c;) {
+    R.push_back(a);
+    z.push_back(b);
+    zeta.push_back(c);
+  }
+  const auto n = static_cast<std::ptrdiff_t>(R.size());
+  std::vector<std::complex<double>> out(static_cast<std::size_t>(4 * n));
+  cfebi_python::evaluate_points(g, R.data(), z.data(), zeta.data(), n, out.data());
+  for (std::ptrdiff_t i = 0; i < n; ++i) {
+    for (int k = 0; k < 4; ++k) {
+      const std::complex<double> v = out[static_cast<std::size_t>(k * n + i)];
+      std::printf("%a %a ", v.real(), v.imag());
+    }
     std::printf("\n");
   }
 }
@@ -31,9 +42,9 @@ int main()
   std::cin >> kind >> nu;
   if (kind == "finite") {
     std::cin >> depth;
-    print_values(cfebi::green::FiniteDepthGreen(nu, depth));
+    print_values(cfebi_python::finite_depth_green(nu, depth));
   } else {
-    print_values(cfebi::green::InfiniteDepthGreen(nu));
+    print_values(cfebi_python::infinite_depth_green(nu));
   }
   return 0;
 }
