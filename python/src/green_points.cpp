@@ -4,8 +4,8 @@ namespace cfebi_python {
 namespace {
 
 template <class Green>
-void evaluate_all(const Green& g, const double* R, const double* z, const double* zeta, std::ptrdiff_t n,
-                  std::complex<double>* out)
+void evaluate_all(const Green& g, const double* R, const double* z, const double* zeta,
+                  std::ptrdiff_t n, std::complex<double>* out)
 {
   for (std::ptrdiff_t i = 0; i < n; ++i) {
     const cfebi::green::GreenValue<double> v = g.evaluate(R[i], z[i], zeta[i]);
@@ -18,17 +18,23 @@ void evaluate_all(const Green& g, const double* R, const double* z, const double
 
 }  // namespace
 
-cfebi::green::FiniteDepthGreen finite_depth_green(double nu, double depth) { return cfebi::green::FiniteDepthGreen(nu, depth); }
-cfebi::green::InfiniteDepthGreen infinite_depth_green(double nu) { return cfebi::green::InfiniteDepthGreen(nu); }
+cfebi::green::FiniteDepthGreen finite_depth_green(double nu, double depth)
+{
+  return cfebi::green::FiniteDepthGreen(nu, depth);
+}
+cfebi::green::InfiniteDepthGreen infinite_depth_green(double nu)
+{
+  return cfebi::green::InfiniteDepthGreen(nu);
+}
 
-void evaluate_points(const cfebi::green::FiniteDepthGreen& g, const double* R, const double* z, const double* zeta,
-                     std::ptrdiff_t n, std::complex<double>* out)
+void evaluate_points(const cfebi::green::FiniteDepthGreen& g, const double* R, const double* z,
+                     const double* zeta, std::ptrdiff_t n, std::complex<double>* out)
 {
   evaluate_all(g, R, z, zeta, n, out);
 }
 
-void evaluate_points(const cfebi::green::InfiniteDepthGreen& g, const double* R, const double* z, const double* zeta,
-                     std::ptrdiff_t n, std::complex<double>* out)
+void evaluate_points(const cfebi::green::InfiniteDepthGreen& g, const double* R, const double* z,
+                     const double* zeta, std::ptrdiff_t n, std::complex<double>* out)
 {
   evaluate_all(g, R, z, zeta, n, out);
 }

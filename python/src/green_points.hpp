@@ -18,9 +18,9 @@ namespace cfebi_python {
 cfebi::green::FiniteDepthGreen finite_depth_green(double nu, double depth);
 cfebi::green::InfiniteDepthGreen infinite_depth_green(double nu);
 
-void evaluate_points(const cfebi::green::FiniteDepthGreen& g, const double* R, const double* z, const double* zeta,
-                     std::ptrdiff_t n, std::complex<double>* out);
-void evaluate_points(const cfebi::green::InfiniteDepthGreen& g, const double* R, const double* z, const double* zeta,
-                     std::ptrdiff_t n, std::complex<double>* out);
+void evaluate_points(const cfebi::green::FiniteDepthGreen& g, const double* R, const double* z,
+                     const double* zeta, std::ptrdiff_t n, std::complex<double>* out);
+void evaluate_points(const cfebi::green::InfiniteDepthGreen& g, const double* R, const double* z,
+                     const double* zeta, std::ptrdiff_t n, std::complex<double>* out);
 
 }  // namespace cfebi_python

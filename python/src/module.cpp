@@ -90,7 +90,8 @@ cfebi_run::CaseStudy plan(const std::string& text, const std::string& case_dir, 
                           std::vector<std::string>& warnings)
 {
   const cfebi_run::Case c = cfebi_run::parse_case(text);
-  return cfebi_run::case_study(c, case_dir, pressures, [&](const std::string& w) { warnings.push_back(w); });
+  return cfebi_run::case_study(c, case_dir, pressures,
+                               [&](const std::string& w) { warnings.push_back(w); });
 }
 
 py::dict solve(const std::string& text, const std::string& case_dir, const py::object& progress)
@@ -112,14 +113,15 @@ py::dict solve(const std::string& text, const std::string& case_dir, const py::o
         const std::lock_guard lock(m);
         planned.emplace(std::move(p));
       }
-      result = cfebi_run::solve_case(planned->study, planned->model, [&](const hydro::SolvedFrequency& f) {
-        {
-          const std::lock_guard lock(m);
-          events.emplace_back(f.index, f.seconds);
-          if (stop) throw Stopped();
-        }
-        cv.notify_one();
-      });
+      result = cfebi_run::solve_case(planned->study, planned->model,
+                                     [&](const hydro::SolvedFrequency& f) {
+                                       {
+                                         const std::lock_guard lock(m);
+                                         events.emplace_back(f.index, f.seconds);
+                                         if (stop) throw Stopped();
+                                       }
+                                       cv.notify_one();
+                                     });
     } catch (...) {
       const std::lock_guard lock(m);
       failure = std::current_exception();
@@ -184,19 +186,25 @@ py::dict solve(const std::string& text, const std::string& case_dir, const py::o
   const auto& r = result.results;
   const hydro::WaveConditions& water = p.study.water;
   return py::dict(
-      "omega"_a = vector_array(omega), "wavenumber"_a = vector_array(wavenumber), "period"_a = vector_array(period),
-      "wave_direction"_a = vector_array(p.study.headings), "modes"_a = result.labels,
-      "added_mass"_a = stack<double>(nf, n, n, [&](std::size_t f) -> const auto& { return r[f].added_mass; }),
-      "damping"_a = stack<double>(nf, n, n, [&](std::size_t f) -> const auto& { return r[f].damping; }),
-      "excitation"_a = stack<std::complex<double>>(nf, nh, n, [&](std::size_t f) -> const auto& { return r[f].excitation; }),
-      "excitation_haskind"_a =
-          stack<std::complex<double>>(nf, nh, n, [&](std::size_t f) -> const auto& { return r[f].excitation_haskind; }),
-      "motions"_a = stack<std::complex<double>>(nf, nh, n, [&](std::size_t f) -> const auto& { return result.motions[f]; }),
+      "omega"_a = vector_array(omega), "wavenumber"_a = vector_array(wavenumber),
+      "period"_a = vector_array(period), "wave_direction"_a = vector_array(p.study.headings),
+      "modes"_a = result.labels,
+      "added_mass"_a = stack<double>(
+          nf, n, n, [&](std::size_t f) -> const auto& { return r[f].added_mass; }),
+      "damping"_a = stack<double>(
+          nf, n, n, [&](std::size_t f) -> const auto& { return r[f].damping; }),
+      "excitation"_a = stack<std::complex<double>>(
+          nf, nh, n, [&](std::size_t f) -> const auto& { return r[f].excitation; }),
+      "excitation_haskind"_a = stack<std::complex<double>>(
+          nf, nh, n, [&](std::size_t f) -> const auto& { return r[f].excitation_haskind; }),
+      "motions"_a = stack<std::complex<double>>(
+          nf, nh, n, [&](std::size_t f) -> const auto& { return result.motions[f]; }),
       "inertia"_a = matrix_array(c * mm.mass * c.transpose()),
-      "restoring"_a = matrix_array(c * mm.restoring * c.transpose()),
-      "rho"_a = water.density, "g"_a = water.gravity, "water_depth"_a = water.depth,
-      "symmetry"_a = std::string(hydro::to_string(result.symmetry)), "setup_s"_a = result.timing.setup_s,
-      "sweep_s"_a = result.timing.sweep_s, "warnings"_a = warnings);
+      "restoring"_a = matrix_array(c * mm.restoring * c.transpose()), "rho"_a = water.density,
+      "g"_a = water.gravity, "water_depth"_a = water.depth,
+      "symmetry"_a = std::string(hydro::to_string(result.symmetry)),
+      "setup_s"_a = result.timing.setup_s, "sweep_s"_a = result.timing.sweep_s,
+      "warnings"_a = warnings);
 }
 
 /// The case's combined mesh (all bodies in their boxes) as arrays; no solve.
@@ -218,11 +226,13 @@ py::dict case_mesh(const std::string& text, const std::string& case_dir)
   py::array_t<double> nodes({static_cast<py::ssize_t>(mesh.n_nodes()), py::ssize_t{3}});
   auto x = nodes.mutable_unchecked<2>();
   for (int i = 0; i < mesh.n_nodes(); ++i)
-    for (int d = 0; d < 3; ++d) x(i, d) = mesh.nodes[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
+    for (int d = 0; d < 3; ++d)
+      x(i, d) = mesh.nodes[static_cast<std::size_t>(i)][static_cast<std::size_t>(d)];
   py::array_t<int> elements({static_cast<py::ssize_t>(mesh.n_elements()), py::ssize_t{E::n_nodes}});
   auto e = elements.mutable_unchecked<2>();
   for (int i = 0; i < mesh.n_elements(); ++i)
-    for (int a = 0; a < E::n_nodes; ++a) e(i, a) = mesh.elements[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+    for (int a = 0; a < E::n_nodes; ++a)
+      e(i, a) = mesh.elements[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
   const auto n_faces = static_cast<py::ssize_t>(mesh.boundary_faces.size());
   constexpr py::ssize_t face_nodes = std::tuple_size_v<std::decay_t<decltype(E::faces[0])>>;
   py::array_t<int> faces({n_faces, face_nodes}), face_body(n_faces);
@@ -236,18 +246,20 @@ py::dict case_mesh(const std::string& text, const std::string& case_dir)
     bw(i) = f.tag.body;
     face_kind.emplace_back(cfebi::mesh::to_string(f.tag.kind));
   }
-  return py::dict("nodes"_a = nodes, "elements"_a = elements, "faces"_a = faces, "face_kind"_a = face_kind,
-                  "face_body"_a = face_body, "warnings"_a = warnings);
+  return py::dict("nodes"_a = nodes, "elements"_a = elements, "faces"_a = faces,
+                  "face_kind"_a = face_kind, "face_body"_a = face_body, "warnings"_a = warnings);
 }
 
 /// G, ∂G/∂R, ∂G/∂z, ∂G/∂ζ at the points (R[i], z[i], zeta[i]) of three 1-D arrays of one length:
 /// a (4, n) complex array. A point outside the water raises ValueError (the kernel's own check).
 template <class Green>
-py::array_t<std::complex<double>> evaluate(const Green& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& R,
-                                           const py::array_t<double, py::array::c_style | py::array::forcecast>& z,
-                                           const py::array_t<double, py::array::c_style | py::array::forcecast>& zeta)
+py::array_t<std::complex<double>> evaluate(
+    const Green& g, const py::array_t<double, py::array::c_style | py::array::forcecast>& R,
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& z,
+    const py::array_t<double, py::array::c_style | py::array::forcecast>& zeta)
 {
-  if (R.ndim() != 1 || z.ndim() != 1 || zeta.ndim() != 1 || R.shape(0) != z.shape(0) || R.shape(0) != zeta.shape(0))
+  if (R.ndim() != 1 || z.ndim() != 1 || zeta.ndim() != 1 || R.shape(0) != z.shape(0) ||
+      R.shape(0) != zeta.shape(0))
     throw py::value_error("evaluate: R, z, zeta must be 1-D arrays of one length");
   const py::ssize_t n = R.shape(0);
   py::array_t<std::complex<double>> out({py::ssize_t{4}, n});
@@ -266,7 +278,8 @@ PYBIND11_MODULE(_cfebi, m)
   m.doc() = "The compiled part of cfebi (docs/python.md); use the package cfebi.";
   m.def("solve", &solve, "case_text"_a, "case_dir"_a, "progress"_a = py::none(),
         "Solves the case (JSON text of docs/case-file.md); a dict of arrays.");
-  m.def("case_mesh", &case_mesh, "case_text"_a, "case_dir"_a, "The case's mesh (all bodies in their boxes) as arrays.");
+  m.def("case_mesh", &case_mesh, "case_text"_a, "case_dir"_a,
+        "The case's mesh (all bodies in their boxes) as arrays.");
   py::class_<cfebi::green::FiniteDepthGreen>(m, "FiniteDepthGreen")
       .def(py::init(&cfebi_python::finite_depth_green), "nu"_a, "depth"_a)
       .def_property_readonly("nu", &cfebi::green::FiniteDepthGreen::nu)
