@@ -67,6 +67,11 @@ def test_bad_arguments_raise_value_error():
         cfebi.green.finite_depth(1.0, -3.0)
     with pytest.raises(ValueError, match="nu"):
         cfebi.green.deep_water(0.0)
+    # a point outside the water: the kernel's own check, raised after the GIL is taken back
+    with pytest.raises(ValueError, match="R = -1"):
+        cfebi.green.finite_depth(1.0, 3.0).evaluate([1.0, -1.0], -0.5, -0.5)
+    with pytest.raises(ValueError, match="z = 0.5"):
+        cfebi.green.finite_depth(1.0, 3.0).evaluate(1.0, 0.5, -0.5)
 
 
 def test_the_mesh_of_a_canonical_shape():
