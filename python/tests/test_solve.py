@@ -29,8 +29,9 @@ def test_the_dataset_equals_results_json_of_cfebi_run(hemisphere, hemisphere_res
     np.testing.assert_allclose(ds.wave_direction.values, np.radians(r["headings_deg"]), rtol=0, atol=1e-15)
     # results.json: A[f][i][j] the force i per unit acceleration of mode j (influenced, radiating)
     order = ("omega", "influenced_dof", "radiating_dof")
-    # the same solve in the same process layout: equal to the 17 digits results.json holds
-    # (measured: 0, the same bits; 1e-14 leaves room for a different thread count's summation)
+    # the same functions compiled in another translation unit (cfebi-run's), where FMA contraction
+    # rounds differently: measured ≤ 7.7e-16 of the largest entry (B; A 1.2e-16, X 8.7e-17,
+    # RAO 2.2e-16); 1e-14 is a few tens of ulps of the largest entry
     tol = 1e-14
     assert relative(ds.added_mass.transpose(*order), r["added_mass"]) <= tol
     assert relative(ds.radiation_damping.transpose(*order), r["damping"]) <= tol
