@@ -14,6 +14,13 @@ option(CFEBI_BUILD_EXAMPLES "Build the examples and cfebi-run"   ${CFEBI_TOP_LEV
 option(CFEBI_NATIVE         "Compile tests/bench/examples with -march=native" ON)
 option(CFEBI_SANITIZE       "Compile tests/examples with ASan+UBSan" OFF)
 option(CFEBI_FUZZ           "Build the libFuzzer harnesses of tests/fuzz (clang++ only)" OFF)
+# The Python module (docs/python.md) reads the case through examples/cfebi-run's headers; not in
+# sanitizer or fuzzing builds (an instrumented extension cannot load into an uninstrumented python).
+set(cfebi_python_default ${CFEBI_TOP_LEVEL})
+if(CFEBI_SANITIZE OR CFEBI_FUZZ OR NOT CFEBI_BUILD_EXAMPLES)
+  set(cfebi_python_default OFF)
+endif()
+option(CFEBI_BUILD_PYTHON   "Build the Python module (pybind11, docs/python.md)" ${cfebi_python_default})
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(xsimd 8 REQUIRED)
@@ -46,7 +53,7 @@ install(FILES ${PROJECT_BINARY_DIR}/cfebiConfig.cmake ${PROJECT_BINARY_DIR}/cfeb
 
 # ---------------------------------------------------------------------------------------------
 # Developer targets: warnings, -march, sanitizers live here, never on the library target.
-if(CFEBI_BUILD_TESTS OR CFEBI_BUILD_BENCH OR CFEBI_BUILD_EXAMPLES)
+if(CFEBI_BUILD_TESTS OR CFEBI_BUILD_BENCH OR CFEBI_BUILD_EXAMPLES OR CFEBI_BUILD_PYTHON)
   include(cmake/cfebiDevelopment.cmake)
 endif()
 if(CFEBI_BUILD_TESTS)
@@ -61,4 +68,10 @@ if(CFEBI_BUILD_EXAMPLES)
     enable_testing()
   endif()
   add_subdirectory(examples)
+endif()
+if(CFEBI_BUILD_PYTHON)
+  if(CFEBI_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(python)   # docs/python.md; skipped without pybind11
 endif()
