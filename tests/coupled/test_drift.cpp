@@ -1,7 +1,9 @@
 // Mean drift forces (hydro/drift.hpp) against references and each other: the fixed bottom-mounted
 // cylinder against the closed form of the MacCamy & Fuchs potential (tests/reference/
 // maccamy_fuchs_drift.py → tests/data/maccamy_fuchs_drift.csv), both methods; the freely
-// floating hemisphere, near field against far field; two floating hemispheres side by side.
+// floating hemisphere, near field against far field; two floating hemispheres side by side; the
+// fixed truncated cylinder in finite depth against eigenfunction matching (tests/reference/
+// truncated_cylinder_drift.py → tests/data/truncated_cylinder_drift.csv).
 #include <cfebi/bie/irregular_frequencies.hpp>
 #include <cfebi/element/hex20.hpp>
 #include <cfebi/hydro/drift.hpp>
@@ -14,6 +16,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <memory>
 #include <vector>
 
 using namespace cfebi;
@@ -113,6 +117,73 @@ TEST_CASE("Fixed bottom-mounted cylinder, d/a = 1, 5, 10, ka = 0.2 ... 2.5: drif
       worst_far = std::max(worst_far, std::abs(r.far / r.reference - 1));
     }
     WARN("d/a " << depth << ": " << rows.size() << " frequencies, largest error near field " << worst_near << ", far field " << worst_far);
+  }
+}
+
+namespace {
+// The fixed truncated cylinder (radius 1, draft 1, depth 3) at level 1 with the cell at the
+// bottom edge `grading` times smaller; the drift of heading 0 at ν a = nu.
+hydro::DriftForces truncated_cylinder_drift(double grading, double nu, std::unique_ptr<hydro::CoupledSystem<Hex20>>& system)
+{
+  mesh::ShapeOptions o;
+  o.water_depth = 3.0;
+  o.edge_grading = grading;
+  const auto body = mesh::truncated_cylinder<Hex20>(1.0, 1.0, o);
+  const auto& b = body.box;
+  const bie::Box box{0.0, 0.0, 0.5 * (b.x_max - b.x_min), 0.5 * (b.y_max - b.y_min), -b.bottom, b.on_seabed};
+  REQUIRE(bie::near_irregular_frequencies(box, nu, 0.05).empty());
+  const hydro::WaveConditions water{1.0, 1.0, 3.0};
+  const auto f = hydro::Frequency::from_nu(nu, water);
+  const auto g = hydro::make_green<green::FiniteDepthGreen>(f);
+  if (!system) system = std::make_unique<hydro::CoupledSystem<Hex20>>(body.mesh, bie::singular_model(g));
+  const auto r = hydro::solve_frequency(*system, g, f, {0.0}, hydro::ModeSet({{0, 0, 0}}));
+  return hydro::drift_forces(system->mesh(), system->surface(), r);
+}
+}  // namespace
+
+TEST_CASE("Fixed truncated cylinder, T/a = 1, d/a = 3: far-field drift against eigenfunction matching; the near field "
+          "converges only like h^(1/3) at the sharp edge",
+          "[coupled][hydro][reference][drift]")
+{
+  // tests/reference/truncated_cylinder_drift.py: the momentum flux of the EMM's outgoing waves.
+  // The default mesh of the truncated-cylinder tests (level 1, edge grading 4).
+  const auto table = test::read_table("truncated_cylinder_drift.csv");
+  std::unique_ptr<hydro::CoupledSystem<Hex20>> system;
+  std::map<double, double> near_error;
+  for (const auto& row : table.rows) {
+    const double ka = row[table.column("ka")], nu = row[table.column("nu_a")], ref = row[table.column("drift_x")];
+    if (ka != 0.6 && ka != 1.2 && ka != 1.8) continue;
+    const auto d = truncated_cylinder_drift(4.0, nu, system);
+    const double e_near = std::abs(d.near_field(0, 0) / ref - 1), e_far = std::abs(d.far_field(0, 0) / ref - 1);
+    INFO("ka " << ka << " | reference " << ref << " | near " << d.near_field(0, 0) << " (" << e_near << ") | far "
+               << d.far_field(0, 0) << " (" << e_far << ")");
+    CHECK(e_far < 1e-2);  // measured 4e-4, 2.3e-4, 3.0e-4
+    // The near field integrates |∇φ|² ~ ρ^{-2/3} at the bottom edge, where the finite-element
+    // gradient converges like h^{1/3}: measured 2.6e-2, 1.1e-2, 4.8e-3 (docs/validation.md). This
+    // bound is that measurement, not the 1 % target, which the near field misses here.
+    CHECK(e_near < 3e-2);
+    near_error[ka] = e_near;
+  }
+  REQUIRE(near_error.size() == 3);
+}
+
+TEST_CASE("Fixed truncated cylinder: the near-field drift converges as the bottom edge is refined (slow)",
+          "[coupled][hydro][reference][drift][slow]")
+{
+  const auto table = test::read_table("truncated_cylinder_drift.csv");
+  for (const auto& row : table.rows) {
+    if (row[table.column("ka")] != 0.6) continue;
+    double previous = 1;
+    for (double grading : {2.0, 4.0, 8.0}) {
+      std::unique_ptr<hydro::CoupledSystem<Hex20>> system;
+      const auto d = truncated_cylinder_drift(grading, row[table.column("nu_a")], system);
+      const double e = std::abs(d.near_field(0, 0) / row[table.column("drift_x")] - 1);
+      const double e_far = std::abs(d.far_field(0, 0) / row[table.column("drift_x")] - 1);
+      WARN("ka 0.6, edge grading " << grading << ": near-field error " << e << ", far-field " << e_far);
+      CHECK(e < previous);
+      CHECK(e_far < 1e-2);
+      previous = e;
+    }
   }
 }
 

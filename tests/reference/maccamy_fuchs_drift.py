@@ -31,12 +31,14 @@ mp.mp.dps = 40
 out = os.path.join(os.path.dirname(__file__), "..", "data", "maccamy_fuchs_drift.csv")
 
 
-def drift(d, ka, radii=(1, 2, 5)):
+def momentum_flux(d, ka, s, R):
+    """Mean drift F / (rho g a A^2) (a = 1) from the momentum flux through the cylinder r = R of
+    the field Psi = sum_n eps_n i^n [J_n(kr) + s_n H_n(kr)] cos n theta (s_n the scattering
+    coefficients of the outgoing waves, n = 0 .. len(s) - 1), f(z) the propagating depth profile.
+    R = a with u_r = 0 there is the near field; any R gives the same value (conservation)."""
     k = mp.mpf(ka)
-    N = int(ka) + 40
+    N = len(s) - 1
     eps = [1] + [2] * N
-    hp = [mp.besselj(n, k, derivative=1) + 1j * mp.bessely(n, k, derivative=1) for n in range(N + 1)]
-    jp = [mp.besselj(n, k, derivative=1) for n in range(N + 1)]
     if d == mp.inf:
         I1, I2, gw2 = 1 / (2 * k), k / 2, 1 / k
     else:
@@ -46,34 +48,38 @@ def drift(d, ka, radii=(1, 2, 5)):
         I2 = k**2 * (-d / 2 + mp.sinh(2 * k * d) / (4 * k)) / c2
         gw2 = 1 / (k * mp.tanh(k * d))  # (g/omega)^2, g = 1
     M = 4 * N + 64
-    results = []
-    for R in radii:
-        R = mp.mpf(R)
-        # radial functions and their r-derivatives at r = R
-        a_n, b_n = [], []
-        for n in range(N + 1):
-            c = eps[n] * (1j) ** n
-            s = -jp[n] / hp[n]
-            hn = mp.besselj(n, k * R) + 1j * mp.bessely(n, k * R)
-            hnp = mp.besselj(n, k * R, derivative=1) + 1j * mp.bessely(n, k * R, derivative=1)
-            a_n.append(c * (mp.besselj(n, k * R) + s * hn))
-            b_n.append(c * k * (mp.besselj(n, k * R, derivative=1) + s * hnp))
-        total = mp.mpf(0)
-        for m in range(M):
-            th = 2 * mp.pi * m / M
-            cs = [mp.cos(n * th) for n in range(N + 1)]
-            sn = [mp.sin(n * th) for n in range(N + 1)]
-            psi = mp.fsum(a_n[n] * cs[n] for n in range(N + 1))
-            psi_r = mp.fsum(b_n[n] * cs[n] for n in range(N + 1))
-            psi_t = mp.fsum(-n * a_n[n] * sn[n] for n in range(N + 1))
-            psi_x = mp.cos(th) * psi_r - mp.sin(th) * psi_t / R
-            grad2_h = abs(psi_r) ** 2 + abs(psi_t) ** 2 / R**2
-            body = gw2 * (mp.mpf(1) / 4 * (I1 * grad2_h + I2 * abs(psi) ** 2) * mp.cos(th)
-                          - mp.mpf(1) / 2 * I1 * mp.re(psi_x * mp.conj(psi_r)))
-            line = -mp.mpf(1) / 4 * abs(psi) ** 2 * mp.cos(th)
-            total += (body + line) * R
-        results.append(total * 2 * mp.pi / M)
-    return results
+    R = mp.mpf(R)
+    a_n, b_n = [], []  # radial functions and their r-derivatives at r = R
+    for n in range(N + 1):
+        c = eps[n] * (1j) ** n
+        hn = mp.besselj(n, k * R) + 1j * mp.bessely(n, k * R)
+        hnp = mp.besselj(n, k * R, derivative=1) + 1j * mp.bessely(n, k * R, derivative=1)
+        a_n.append(c * (mp.besselj(n, k * R) + s[n] * hn))
+        b_n.append(c * k * (mp.besselj(n, k * R, derivative=1) + s[n] * hnp))
+    total = mp.mpf(0)
+    for m in range(M):
+        th = 2 * mp.pi * m / M
+        cs = [mp.cos(n * th) for n in range(N + 1)]
+        sn = [mp.sin(n * th) for n in range(N + 1)]
+        psi = mp.fsum(a_n[n] * cs[n] for n in range(N + 1))
+        psi_r = mp.fsum(b_n[n] * cs[n] for n in range(N + 1))
+        psi_t = mp.fsum(-n * a_n[n] * sn[n] for n in range(N + 1))
+        psi_x = mp.cos(th) * psi_r - mp.sin(th) * psi_t / R
+        grad2_h = abs(psi_r) ** 2 + abs(psi_t) ** 2 / R**2
+        body = gw2 * (mp.mpf(1) / 4 * (I1 * grad2_h + I2 * abs(psi) ** 2) * mp.cos(th)
+                      - mp.mpf(1) / 2 * I1 * mp.re(psi_x * mp.conj(psi_r)))
+        line = -mp.mpf(1) / 4 * abs(psi) ** 2 * mp.cos(th)
+        total += (body + line) * R
+    return total * 2 * mp.pi / M
+
+
+def drift(d, ka, radii=(1, 2, 5)):
+    """The bottom-mounted cylinder: s_n = -J_n'(ka)/H_n'(ka); the flux through each of radii."""
+    k = mp.mpf(ka)
+    N = int(ka) + 40
+    s = [-mp.besselj(n, k, derivative=1) / (mp.besselj(n, k, derivative=1) + 1j * mp.bessely(n, k, derivative=1))
+         for n in range(N + 1)]
+    return [momentum_flux(d, ka, s, R) for R in radii]
 
 
 def main():
