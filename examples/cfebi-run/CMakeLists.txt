@@ -33,6 +33,15 @@ if(CFEBI_BUILD_TESTS)
                      -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_sample.cmake)
     set_tests_properties(cfebi-run.${sample} PROPERTIES LABELS example TIMEOUT 300)
   endforeach()
+  # Mean drift forces: the fixed bottom-mounted cylinder (a = 1, d = 5, mesh level 1, ka = 0.4 …
+  # 2): near-field surge against the MacCamy-Fuchs closed form and near against far field, each
+  # within 1 % (measured ≤ 0.05 % and ≤ 0.05 %), drift.csv against results.json.
+  add_test(NAME cfebi-run.drift
+           COMMAND ${CMAKE_COMMAND} -DRUNNER=$<TARGET_FILE:cfebi-run> -DCHECKER=$<TARGET_FILE:cfebi-run-check>
+                   -DCASE=${PROJECT_SOURCE_DIR}/examples/cases/drift_cylinder.json
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/out/drift -DDATA=${PROJECT_SOURCE_DIR}/tests/data
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/tests/run_drift.cmake)
+  set_tests_properties(cfebi-run.drift PROPERTIES LABELS example TIMEOUT 120)
   # Symmetry: the two-hemisphere case (planes x = 0 and y = 0, the hemispheres mirror twins in
   # y = 0; a bending mode of one body, a coupling, a combined mode) solved with "auto" equals the
   # same case with "symmetry": "none" to 1e-9 (measured ≤ 2e-14 by tests/coupled/test_symmetric_system).

@@ -86,6 +86,9 @@ struct Case {
   std::vector<double> frequency_values;  ///< as given (ω [rad/s], T [s] or k [1/m])
   std::vector<double> headings_deg{0.0};
   bool write_pressures = false;  ///< "output": {"pressures": true}: also write pressures.csv
+  /// "output": {"drift": true}: also the mean drift forces (hydro/drift.hpp), both methods, in
+  /// results.json and drift.csv (and the WAMIT .8, .9 files with the WAMIT output)
+  bool drift = false;
   /// "output": {"field_points": [[x, y, z], ...]}: also write field.csv, the wave field there
   std::vector<std::array<double, 3>> field_points;
   /// "output": {"wamit": true} or {"wamit": {"ulen": L}}: also write the WAMIT-format files
@@ -466,6 +469,11 @@ inline Case parse_case(const std::string& text)
       if (!v.is_boolean()) Reader::fail("output.pressures", "expected true or false, got " + detail::type_name(v));
       c.write_pressures = v.get<bool>();
     }
+    if (o.has("drift")) {
+      const auto& v = o.raw("drift");
+      if (!v.is_boolean()) Reader::fail("output.drift", "expected true or false, got " + detail::type_name(v));
+      c.drift = v.get<bool>();
+    }
     if (o.has("field_points")) {
       const auto& v = o.raw("field_points");
       if (!v.is_array()) Reader::fail("output.field_points", "expected a list of points [x, y, z], got " + detail::type_name(v));
@@ -495,7 +503,7 @@ inline Case parse_case(const std::string& text)
         Reader::fail("output.wamit", "expected true, false or {\"ulen\": L}, got " + detail::type_name(v));
       }
     }
-    o.finish("output has pressures, field_points, wamit");
+    o.finish("output has pressures, drift, field_points, wamit");
   }
 
   if (!top.has("bodies")) Reader::fail("bodies", "missing");

@@ -273,7 +273,8 @@ inline BodyPlan mesh_body(const BodySpec& b, const BodyBox& box, const Case& c, 
 //    fixed or free, generalised modes, external stiffness and damping — with the couplings and
 //    combined modes, solved over the frequencies and headings in one sweep: A, B, X (direct and
 //    Haskind) of every mode, the motions of the free bodies, and on request the body pressures
-//    ("output": {"pressures": true} or --pressures) and the wave field at "output.field_points".
+//    ("output": {"pressures": true} or --pressures), the mean drift forces ("output": {"drift":
+//    true} or --drift) and the wave field at "output.field_points".
 inline Eigen::MatrixXd square(const std::vector<double>& v, int n)
 {
   Eigen::MatrixXd m(n, n);
@@ -342,6 +343,7 @@ inline hydro::Study<E> make_study(const Case& c, const std::vector<BodyPlan>& pl
     s.couplings.push_back(std::move(cp));
   }
   s.pressures = pressures;
+  s.drift = c.drift;
   s.threads = c.threads;
   if (c.memory_limit_gb) s.factor_memory_cap = static_cast<std::size_t>(*c.memory_limit_gb * 1073741824.0);
   s.symmetry = c.symmetry == "none" ? hydro::SymmetryChoice::none

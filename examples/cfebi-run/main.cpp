@@ -6,6 +6,9 @@
 //                                          override the file's mesh_level / depth ("inf": deep water)
 //        cfebi-run CASE.json -o DIR --pressures   also write DIR/pressures.csv, the body pressures
 //                                          (as the case key "output": {"pressures": true})
+//        cfebi-run CASE.json -o DIR --drift      also the mean drift forces, near and far field, in
+//                                          results.json and DIR/drift.csv (as "output": {"drift": true};
+//                                          with the WAMIT output also DIR/CASE.8 .9)
 //        with "output": {"field_points": [[x, y, z], ...]} also DIR/field.csv: φ, ∇φ and η at
 //                                          those points (hydro/field.hpp, docs/field-output.md)
 //        cfebi-run CASE.json -o DIR --wamit     also the WAMIT-format files DIR/CASE.1 .2 .3 .4 .hst
@@ -41,6 +44,7 @@
 #include <cfebi/hydro/automatic_mesh.hpp>
 #include <cfebi/hydro/checks.hpp>
 #include <cfebi/hydro/diffraction.hpp>
+#include <cfebi/hydro/drift_per_body.hpp>
 #include <cfebi/hydro/field.hpp>
 #include <cfebi/hydro/hydrostatics.hpp>
 #include <cfebi/hydro/study.hpp>
@@ -96,6 +100,7 @@ struct Options {
   std::string case_path, output_dir, write_mesh;
   bool check_only = false;
   bool pressures = false;
+  bool drift = false;
   bool wamit = false;
   std::optional<int> mesh_level;
   std::optional<double> depth;
@@ -105,7 +110,7 @@ struct Options {
 };
 
 const char* usage =
-    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--wamit] [--threads N] [--memory-limit-gb G] [--resume]\n";
+    "usage: cfebi-run CASE.json (-o DIR | --check) [--mesh-level N] [--depth D|inf] [--write-mesh FILE.msh] [--pressures] [--drift] [--wamit] [--threads N] [--memory-limit-gb G] [--resume]\n";
 
 /// v as a number of type T (std::stoi, std::stod) when all of it is one; nullopt otherwise.
 template <class T>
@@ -135,6 +140,7 @@ Options parse_command_line(int argc, char** argv)
     if (a == "-o") o.output_dir = value();
     else if (a == "--check") o.check_only = true;
     else if (a == "--pressures") o.pressures = true;
+    else if (a == "--drift") o.drift = true;
     else if (a == "--resume") o.resume = true;
     else if (a == "--wamit") o.wamit = true;
     else if (a == "--write-mesh") o.write_mesh = value();
@@ -311,6 +317,7 @@ int run(const Options& opt)
   }
   if (!opt.check_only) check_output_dir(opt.output_dir);
   const bool write_pressures = opt.pressures || c.write_pressures;
+  c.drift = c.drift || opt.drift;
   // -- boxes, meshes and the study: bodies, modes, mass properties, couplings, symmetry, the
   //    combined mesh and the field points (every check before any solve; case_study.hpp)
   const std::filesystem::path case_dir = std::filesystem::absolute(opt.case_path).parent_path();
@@ -370,6 +377,7 @@ int run(const Options& opt)
   if (const char* v = std::getenv("CFEBI_RUN_ABORT_AFTER")) abort_after = std::atoi(v);
   nlohmann::json digest_source = effective;
   digest_source["(pressures)"] = write_pressures;
+  if (c.drift) digest_source["(drift)"] = true;
   const std::string digest = cfebi_run::case_digest(digest_source);
   std::vector<std::optional<cfebi_run::SavedFrequency>> saved(freq.size());
   try {
@@ -435,6 +443,7 @@ int run(const Options& opt)
   result.motions.resize(freq.size());
   if (write_pressures) result.pressures.resize(freq.size());
   if (!c.field_points.empty()) result.field.resize(freq.size());
+  if (c.drift) result.drift.resize(freq.size());
   result.timing.frequency_s.assign(freq.size(), 0.0);
   for (std::size_t k = 0; k < global.size(); ++k) {
     const auto i = static_cast<std::size_t>(global[k]);
@@ -442,6 +451,7 @@ int run(const Options& opt)
     result.motions[i] = std::move(solved.motions[k]);
     if (write_pressures) result.pressures[i] = std::move(solved.pressures[k]);
     if (!c.field_points.empty()) result.field[i] = std::move(solved.field[k]);
+    if (c.drift) result.drift[i] = std::move(solved.drift[k]);
     result.timing.frequency_s[i] = solved.timing.frequency_s[k];
   }
   for (std::size_t i = 0; i < freq.size(); ++i) {
@@ -458,11 +468,13 @@ int run(const Options& opt)
     r.excitation = std::move(f.excitation);
     r.excitation_haskind = std::move(f.excitation_haskind);
     result.motions[i] = std::move(f.motions);
-    if (write_pressures != f.pressures.has_value() || c.field_points.empty() == f.field.has_value())
+    if (write_pressures != f.pressures.has_value() || c.field_points.empty() == f.field.has_value() ||
+        c.drift != f.drift.has_value())
       throw CaseError("--resume: " + cfebi_run::partial_file(dir, static_cast<int>(i)).string() +
-                      " does not hold the pressures or field this case asks for");
+                      " does not hold the pressures, field or drift forces this case asks for");
     if (write_pressures) result.pressures[i] = std::move(*f.pressures);
     if (!c.field_points.empty()) result.field[i] = std::move(*f.field);
+    if (c.drift) result.drift[i] = std::move(*f.drift);
     result.timing.frequency_s[i] = f.seconds;
   }
   const auto& results = result.results;
@@ -524,6 +536,24 @@ int run(const Options& opt)
   }
   out["motions_re"] = mre;
   out["motions_im"] = mim;
+  // mean drift forces per unit amplitude squared, on each body in global axes: near field (six
+  // per body, about its reference point), far field (surge, sway, yaw per body from the momentum
+  // flux through its own box; hydro::far_field_per_body)
+  std::vector<Eigen::MatrixXd> far_per_body;
+  if (c.drift) {
+    json near = json::array(), far = json::array();
+    for (std::size_t i = 0; i < freq.size(); ++i) {
+      try {
+        far_per_body.push_back(hydro::far_field_per_body(result.drift[i], nb));
+      } catch (const cfebi::invalid_argument& e) {
+        throw std::runtime_error(std::string("drift: the far field of each body needs each body alone in its box: ") + e.what());
+      }
+      near.push_back(matrix(result.drift[i].near_field));
+      far.push_back(matrix(far_per_body.back()));
+    }
+    out["drift_near_field"] = near;
+    out["drift_far_field"] = far;
+  }
   out["timing"] = json{{"setup_s", result.timing.setup_s}, {"sweep_s", result.timing.sweep_s}, {"frequency_s", result.timing.frequency_s}};
   out["symmetry"] = std::string(hydro::to_string(result.symmetry));
   out["irregular_frequency_warnings"] = warn;
@@ -635,6 +665,25 @@ int run(const Options& opt)
     pr.close();
     if (!pr) throw std::runtime_error("cannot write " + (dir / "pressures.csv").string());
   }
+  std::filesystem::remove(dir / "drift.csv");
+  if (c.drift) {
+    // one row per frequency, heading and body: the near-field force and moment, the far-field
+    // surge, sway and yaw (NaN near field: a body moved by a free generalised mode)
+    std::ostringstream dr;
+    dr.precision(17);
+    dr << "omega,period,heading_deg,body,near_surge,near_sway,near_heave,near_roll,near_pitch,near_yaw,far_surge,far_sway,"
+          "far_yaw\n";
+    for (std::size_t i = 0; i < freq.size(); ++i)
+      for (int h = 0; h < nh; ++h)
+        for (int b = 0; b < nb; ++b) {
+          dr << freq[i].omega() << ',' << 2 * pi / freq[i].omega() << ',' << c.headings_deg[static_cast<std::size_t>(h)] << ",body"
+             << b;
+          for (int j = 0; j < 6; ++j) dr << ',' << result.drift[i].near_field(h, 6 * b + j);
+          for (int j = 0; j < 3; ++j) dr << ',' << far_per_body[i](h, 3 * b + j);
+          dr << '\n';
+        }
+    write_text(dir / "drift.csv", dr.str());
+  }
   std::filesystem::remove(dir / "field.csv");
   if (!c.field_points.empty()) {
     // one row per frequency, problem (radiation mode per unit displacement, or heading: incident
@@ -669,9 +718,10 @@ int run(const Options& opt)
     fo.close();
     if (!fo) throw std::runtime_error("cannot write " + (dir / "field.csv").string());
   }
-  // WAMIT-format files DIR/<case>.1 .2 .3 .4 .hst (io/wamit.hpp); earlier ones removed otherwise
+  // WAMIT-format files DIR/<case>.1 .2 .3 .4 .hst, and .8 .9 with the drift forces (io/wamit.hpp);
+  // earlier ones removed otherwise
   const std::string stem = case_name(opt.case_path);
-  for (const char* extension : {".1", ".2", ".3", ".4", ".hst"}) std::filesystem::remove(dir / (stem + extension));
+  for (const char* extension : {".1", ".2", ".3", ".4", ".hst", ".8", ".9"}) std::filesystem::remove(dir / (stem + extension));
   if (opt.wamit || c.wamit_ulen)
     io::write_wamit(dir / stem, result, model.motion_model.restoring, {c.rho, c.g, c.wamit_ulen.value_or(1.0)});
   // results.json last, complete or not at all

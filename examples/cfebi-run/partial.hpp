@@ -6,7 +6,7 @@
 // frequencies in flight (docs/case-file.md "Interrupted sweeps").
 //
 // A file holds everything the output needs of its frequency — A, B, X direct and Haskind, the
-// motions, and the pressures and field when the case asks for them — with the digest of the
+// motions, and the pressures, field and mean drift forces when the case asks for them — with the digest of the
 // case it belongs to (CaseDigest) and the code version; doubles are written with 17 significant
 // digits, so they read back to the same bits and a resumed run's results.json equals an
 // uninterrupted run's.
@@ -114,6 +114,7 @@ struct SavedFrequency {
   Eigen::MatrixXcd excitation, excitation_haskind, motions;
   std::optional<cfebi::hydro::BodyPressures> pressures;
   std::optional<cfebi::hydro::FieldValues> field;
+  std::optional<cfebi::hydro::DriftForces> drift;
 };
 
 inline std::filesystem::path partial_dir(const std::filesystem::path& dir) { return dir / "partial"; }
@@ -160,6 +161,14 @@ inline void save_frequency(const std::filesystem::path& dir, const std::string& 
                   {"potential", complex_matrix(v.potential)},
                   {"velocity", {complex_matrix(v.velocity[0]), complex_matrix(v.velocity[1]), complex_matrix(v.velocity[2])}},
                   {"elevation", complex_matrix(v.elevation)}};
+  }
+  if (f.drift) {
+    const auto& d = *f.drift;
+    j["drift"] = {{"near_field", real_matrix(d.near_field)},
+                  {"far_field", real_matrix(d.far_field)},
+                  {"box_ids", d.box_ids},
+                  {"box_bodies", d.box_bodies},
+                  {"box_reference", detail::points(d.box_reference)}};
   }
   std::filesystem::create_directories(partial_dir(dir));
   const std::filesystem::path target = partial_file(dir, f.index);
@@ -229,6 +238,16 @@ inline std::optional<SavedFrequency> load_frequency(const std::filesystem::path&
       for (std::size_t d = 0; d < 3; ++d) f.velocity[d] = detail::read_complex(v.at("velocity").at(d));
       f.elevation = detail::read_complex(v.at("elevation"));
       s.field = std::move(f);
+    }
+    if (j.contains("drift")) {
+      const auto& v = j["drift"];
+      cfebi::hydro::DriftForces d;
+      d.near_field = detail::read_real(v.at("near_field"));
+      d.far_field = detail::read_real(v.at("far_field"));
+      d.box_ids = v.at("box_ids").get<std::vector<int>>();
+      d.box_bodies = v.at("box_bodies").get<std::vector<std::vector<int>>>();
+      d.box_reference = detail::read_points(v.at("box_reference"));
+      s.drift = std::move(d);
     }
   } catch (const std::exception& e) {
     throw std::runtime_error(where + "is incomplete (" + e.what() + "); remove it to solve that frequency again");

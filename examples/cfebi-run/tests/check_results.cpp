@@ -19,6 +19,15 @@
 //                                      heave damping from the far-field elevation, B33 = 2ρg³|c|²/ω⁵
 //                                      with η3 = c H0⁽¹⁾(kR) at the points on z = 0 with kR ≥ 10,
 //                                      equals results.json's B33 within TOL (docs/field-output.md)
+//                 [--drift-table CSV D_OVER_A RADIUS TOL]  near-field surge drift F/(ρ g a) at heading 0
+//                                      against the column drift_x of the rows d_over_a = D_OVER_A
+//                                      at the same ka (tests/data/maccamy_fuchs_drift.csv), to TOL relative
+//                 [--drift-near-far TOL]  every body's near-field surge, sway, yaw drift equals its far-field
+//                                      one within TOL · the largest |far-field surge, sway| of its frequency
+//                 [--drift-csv drift.csv]  one row per frequency, heading and body, equal to results.json
+//
+// results.json must have the documented keys, with drift_near_field and drift_far_field when the
+// case asks for the drift forces (both or neither; their null entries are NaN).
 //
 // Exit code 0 when every check passes; each failed check is printed.
 
@@ -100,8 +109,28 @@ int main(int argc, char** argv)
                                    "depth", "checks", "warnings"};
   std::set<std::string> present;
   for (const auto& [k, v] : r.items()) present.insert(k);
-  check(present == keys, "results.json has exactly the documented keys");
-  if (present != keys) return 1;
+  const bool drift = present.contains("drift_near_field");
+  std::set<std::string> expected = keys;
+  if (drift) expected.insert({"drift_near_field", "drift_far_field"});
+  check(present == expected, std::string("results.json has exactly the documented keys") + (drift ? " (with the drift forces)" : ""));
+  if (present != expected) return 1;
+  if (drift) {
+    // numbers, or null for NaN (a body with a free generalised mode has no near-field drift)
+    auto shaped = [](const nlohmann::json& v, std::size_t a, std::size_t b, std::size_t c) {
+      if (!v.is_array() || v.size() != a) return false;
+      for (const auto& u : v) {
+        if (!u.is_array() || u.size() != b) return false;
+        for (const auto& w : u) {
+          if (!w.is_array() || w.size() != c) return false;
+          for (const auto& e : w)
+            if (!e.is_number() && !e.is_null()) return false;
+        }
+      }
+      return true;
+    };
+    check(shaped(r["drift_near_field"], nf, nh, 6 * nb), "drift_near_field: frequency x heading x 6 bodies");
+    check(shaped(r["drift_far_field"], nf, nh, 3 * nb), "drift_far_field: frequency x heading x 3 bodies");
+  }
   check(shape_is(r["omega"], {nf}) && shape_is(r["wavenumber"], {nf}), "omega and wavenumber: " + std::to_string(nf) + " numbers");
   check(shape_is(r["headings_deg"], {nh}), "headings_deg: " + std::to_string(nh) + " numbers");
   bool modes_ok = r["modes"].is_array() && r["modes"].size() == nm;
@@ -177,10 +206,16 @@ int main(int argc, char** argv)
         if (v.is_array())
           for (const auto& e : v) self(e, out, self);
         else
-          out.push_back(v.get<double>());
+          out.push_back(v.is_null() ? 0.0 : v.get<double>());
       };
-      for (const char* k : {"added_mass", "damping", "excitation_re", "excitation_im", "excitation_haskind_re",
-                            "excitation_haskind_im", "motions_re", "motions_im"}) {
+      std::vector<const char*> compared{"added_mass", "damping", "excitation_re", "excitation_im", "excitation_haskind_re",
+                                        "excitation_haskind_im", "motions_re", "motions_im"};
+      check(r.contains("drift_near_field") == o.contains("drift_near_field"), "--same-as: both runs have the drift forces, or neither");
+      if (r.contains("drift_near_field") && o.contains("drift_near_field")) {
+        compared.push_back("drift_near_field");
+        compared.push_back("drift_far_field");
+      }
+      for (const char* k : compared) {
         std::vector<double> u, v;
         flat(r[k], u, flat);
         flat(o[k], v, flat);
@@ -496,6 +531,96 @@ int main(int argc, char** argv)
       std::snprintf(text, sizeof text, "ka = %.3g: pitch motion %.5f%+.5fi, -ik = %+.5fi, relative difference %.2e (limit %.2e)",
                     k * radius, pitch.real(), pitch.imag(), -k, std::abs(pitch - std::complex<double>(0, -k)) / k, 5 * tol);
       check(std::abs(pitch - std::complex<double>(0, -k)) <= 5 * tol * k, text);
+    } else if (a == "--drift-table" && i + 4 < argc) {
+      const std::string path = argv[i + 1];
+      const double d_over_a = std::atof(argv[i + 2]), radius = std::atof(argv[i + 3]), tol = std::atof(argv[i + 4]);
+      i += 4;
+      check(drift, "--drift-table: results.json has the drift forces");
+      if (!drift) continue;
+      std::ifstream t(path);
+      std::string line;
+      std::vector<std::string> header;
+      std::map<std::string, std::size_t> column;
+      std::vector<std::pair<double, double>> table;  // ka, drift_x
+      while (std::getline(t, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        const std::vector<std::string> cells = split_csv(line);
+        if (header.empty()) {
+          header = cells;
+          for (std::size_t c = 0; c < header.size(); ++c) column[header[c]] = c;
+          continue;
+        }
+        if (std::stod(cells.at(column.at("d_over_a"))) != d_over_a) continue;
+        table.emplace_back(std::stod(cells.at(column.at("ka"))), std::stod(cells.at(column.at("drift_x"))));
+      }
+      const double scale = rho * r["g"].get<double>() * radius;
+      int compared = 0;
+      check(std::abs(r["headings_deg"][0].get<double>()) < 1e-12, "--drift-table: the first heading is 0");
+      for (std::size_t f = 0; f < nf; ++f) {
+        const double ka = r["wavenumber"][f].get<double>() * radius;
+        for (const auto& [ka_ref, ref] : table)
+          if (std::abs(ka_ref - ka) < 1e-9 * ka) {
+            const double got = r["drift_near_field"][f][0][0].get<double>() / scale, e = std::abs(got - ref) / std::abs(ref);
+            char text[200];
+            std::snprintf(text, sizeof text, "ka = %g: near-field surge drift F/(rho g a A^2) = %.6f, closed form %.6f, error %.2e (limit %.2e)",
+                          ka, got, ref, e, tol);
+            check(e <= tol, text);
+            ++compared;
+          }
+      }
+      check(compared == static_cast<int>(nf), "--drift-table: every frequency's ka is in " + path + " (d/a = " + argv[i - 2] + ")");
+    } else if (a == "--drift-near-far" && i + 1 < argc) {
+      const double tol = std::atof(argv[++i]);
+      check(drift, "--drift-near-far: results.json has the drift forces");
+      if (!drift) continue;
+      for (std::size_t f = 0; f < nf; ++f)
+        for (std::size_t h = 0; h < nh; ++h)
+          for (std::size_t b = 0; b < nb; ++b) {
+            const auto& near = r["drift_near_field"][f][h];
+            const auto& far = r["drift_far_field"][f][h];
+            if (near[6 * b].is_null()) continue;
+            const double scale = std::max(std::abs(far[3 * b].get<double>()), std::abs(far[3 * b + 1].get<double>()));
+            double worst = 0;
+            for (const auto& [j, k] : {std::pair<std::size_t, std::size_t>{0, 0}, {1, 1}, {5, 2}})
+              worst = std::max(worst, std::abs(near[6 * b + j].get<double>() - far[3 * b + k].get<double>()));
+            char text[220];
+            std::snprintf(text, sizeof text,
+                          "frequency %zu, heading %zu, body %zu: near vs far surge, sway, yaw drift differ by %.2e of the largest "
+                          "far-field force %.6g (limit %.2e)",
+                          f, h, b, scale > 0 ? worst / scale : worst, scale, tol);
+            check(worst <= tol * scale, text);
+          }
+    } else if (a == "--drift-csv" && i + 1 < argc) {
+      const std::string path = argv[++i];
+      check(drift, "--drift-csv: results.json has the drift forces");
+      if (!drift) continue;
+      std::ifstream t(path);
+      std::string line;
+      std::getline(t, line);
+      check(line == "omega,period,heading_deg,body,near_surge,near_sway,near_heave,near_roll,near_pitch,near_yaw,far_surge,far_sway,"
+                    "far_yaw",
+            "drift.csv: the documented header");
+      std::size_t rows = 0;
+      double worst = 0;
+      while (std::getline(t, line)) {
+        const auto cells = split_csv(line);
+        const std::size_t f = rows / (nh * nb), h = rows / nb % nh, b = rows % nb;
+        ++rows;
+        if (cells.size() != 13 || f >= nf) continue;
+        const double omega = r["omega"][f].get<double>();
+        worst = std::max({worst, std::abs(std::stod(cells[0]) - omega) / omega,
+                          std::abs(std::stod(cells[1]) - 2 * std::numbers::pi / omega) * omega,
+                          std::abs(std::stod(cells[2]) - r["headings_deg"][h].get<double>())});
+        check(cells[3] == "body" + std::to_string(b), "drift.csv row " + std::to_string(rows) + ": body" + std::to_string(b));
+        for (std::size_t j = 0; j < 9; ++j) {
+          const auto& v = j < 6 ? r["drift_near_field"][f][h][6 * b + j] : r["drift_far_field"][f][h][3 * b + j - 6];
+          const double x = std::stod(cells[4 + j]);
+          if (v.is_null()) worst = std::max(worst, std::isnan(x) ? 0.0 : 1.0);
+          else worst = std::max(worst, std::abs(x - v.get<double>()) / std::max(1.0, std::abs(v.get<double>())));
+        }
+      }
+      check(rows == nf * nh * nb, "drift.csv: " + std::to_string(rows) + " rows, one per frequency, heading and body");
+      check(worst <= 1e-15, "drift.csv equals results.json (largest relative difference " + std::to_string(worst) + ")");
     } else if (a == "--axisymmetric" && i + 1 < argc) {
       const double tol = std::atof(argv[++i]);
       for (std::size_t f = 0; f < nf; ++f) {

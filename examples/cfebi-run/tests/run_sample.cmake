@@ -54,6 +54,9 @@ else()
   if(EXISTS "${OUT}/pressures.csv")
     message(FATAL_ERROR "cfebi-run wrote ${OUT}/pressures.csv without --pressures")
   endif()
+  if(EXISTS "${OUT}/drift.csv")
+    message(FATAL_ERROR "cfebi-run wrote ${OUT}/drift.csv without being asked for the drift forces")
+  endif()
   # eigenfunction matching (tests/reference/truncated_cylinder_emm.py, case "deep": a = T = 1,
   # d = 3) at ka = 0.5 and 1
   set(args --frequencies 2 --headings 1 --bodies 1 --symmetric 1e-3 --haskind 0.01 --energy 0.01

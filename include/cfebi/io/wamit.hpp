@@ -12,6 +12,8 @@
 ///   STEM.3    PER  BETA  I  Mod(Xbar)  Pha(Xbar)  Re(Xbar)  Im(Xbar)  exciting force, direct
 ///   STEM.4    PER  BETA  I  Mod(ξbar)  Pha(ξbar)  Re(ξbar)  Im(ξbar)  motions (RAOs)
 ///   STEM.hst  I  J  Cbar(I,J)                                        hydrostatic restoring
+///   STEM.8    PER  BETA1  BETA2  I  Mod  Pha  Re  Im  of Fbar          mean drift, momentum (far field)
+///   STEM.9    PER  BETA1  BETA2  I  Mod  Pha  Re  Im  of Fbar          mean drift, pressure (near field)
 ///
 /// PER = 2π/ω is the wave period (s), BETA the heading in degrees (the direction the waves travel,
 /// from +x toward +y, as cfebi's), Pha the phase in degrees. Rows run over the frequencies in the
@@ -26,6 +28,20 @@
 ///   Xbar_i  = X_i / (ρ g A L^m),                            m = 2 + r_i
 ///   ξbar_i  = ξ_i / (A / L^n),                              n = r_i
 ///   Cbar_ij = C_ij / (ρ g L^k),                             k = 2 + r_i + r_j
+///
+/// Mean drift forces (.8, .9; written only when the study computed them, Study::drift): WAMIT's
+/// "mean drift forces by momentum conservation" (.8, modes I = 1, 2, 6 only: surge, sway force
+/// and yaw moment) and "by pressure integration" (.9, I = 1 … 6), the manual's section "Mean
+/// drift force and moment"; unidirectional waves, so BETA1 = BETA2 = the heading. The force is
+/// real and time-independent, so Re = Fbar, Im = 0, Mod = |Fbar| and Pha = 0° or 180° (no
+/// conjugation: the mean is the same in either time convention). Per unit amplitude squared:
+///
+///   Fbar_i  = F_i / (ρ g A² L^k),                           k = 1 + r_i (1 forces, 2 moments)
+///
+/// Body b's modes are I = 6b + 1 … 6b + 6 as in the other files. The .8 rows of body b come from
+/// the momentum flux through its own box (hydro::far_field_per_body: every box must hold one
+/// body; WAMIT instead gives one total for all bodies, from a surface around them all). A body
+/// moved by a free generalised mode has no near-field drift (NaN): its .9 rows are not written.
 ///
 /// Time factor: WAMIT writes complex amplitudes for e^{+iωt}, cfebi computes them for e^{−iωt}
 /// (docs/theory.md). The same real force Re{X e^{−iωt}} = Re{conj(X) e^{+iωt}}, so the complex
@@ -52,6 +68,7 @@
 /// 1e-10 relative (tested to 1e-9 by the cfebi-run.wamit ctest).
 
 #include <cfebi/core/error.hpp>
+#include <cfebi/hydro/drift_per_body.hpp>
 #include <cfebi/hydro/study.hpp>
 
 #include <Eigen/Dense>
@@ -63,6 +80,8 @@
 #include <fstream>
 #include <numbers>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace cfebi::io {
 
@@ -232,18 +251,64 @@ inline std::string wamit_hydrostatics(const hydro::StudyResult& r, const Eigen::
   return out;
 }
 
+/// Which mean drift force a .8 or .9 file holds.
+enum class WamitDrift { momentum, pressure };
+
+/// The .8 (momentum: far field, I = 6b + 1, 6b + 2, 6b + 6) or .9 (pressure: near field, I = 6b + 1
+/// … 6b + 6) file: PER BETA1 BETA2 I Mod Pha Re Im of Fbar, for every frequency, heading, body and
+/// component; rows of NaN values (a body with a free generalised mode, near field) are left out.
+inline std::string wamit_drift(const hydro::StudyResult& r, const WamitScale& s, WamitDrift which)
+{
+  detail::check_scale(s);
+  CFEBI_REQUIRE(r.drift.size() == r.results.size(),
+                "the result has " << r.drift.size() << " drift tables for " << r.results.size()
+                                  << " frequencies (Study::drift)");
+  std::string out;
+  for (std::size_t k = 0; k < r.results.size(); ++k) {
+    const auto& f = r.results[k];
+    const hydro::DriftForces& d = r.drift[k];
+    const auto n_bodies = static_cast<int>(d.near_field.cols() / 6);
+    const Eigen::MatrixXd values = which == WamitDrift::pressure ? d.near_field : hydro::far_field_per_body(d, n_bodies);
+    const int per_body = which == WamitDrift::pressure ? 6 : 3;
+    for (int h = 0; h < f.n_headings(); ++h)
+      for (int b = 0; b < n_bodies; ++b)
+        for (int c = 0; c < per_body; ++c) {
+          const int j = which == WamitDrift::pressure ? c : (c == 2 ? 5 : c);  // rigid mode 0 … 5
+          const double v = values(h, per_body * b + c);
+          if (std::isnan(v)) continue;
+          const double beta = f.headings[static_cast<std::size_t>(h)] * 180 / std::numbers::pi;
+          const double w = v / (s.density * s.gravity * std::pow(s.length, j < 3 ? 1 : 2));
+          detail::append_value(out, detail::period(f));
+          detail::append_value(out, beta);
+          detail::append_value(out, beta);
+          detail::append_index(out, 6 * b + j + 1);
+          detail::append_value(out, std::abs(w));
+          detail::append_value(out, w < 0 ? 180.0 : 0.0);
+          detail::append_value(out, w);
+          detail::append_value(out, 0.0);
+          out += '\n';
+        }
+  }
+  return out;
+}
+
 /// Writes STEM.1, STEM.2, STEM.3, STEM.4 and STEM.hst (STEM a path without extension, e.g.
-/// "out/hemisphere"); throws std::runtime_error naming a file that cannot be written.
+/// "out/hemisphere"), and STEM.8, STEM.9 when the result holds the mean drift forces; throws
+/// std::runtime_error naming a file that cannot be written.
 inline void write_wamit(const std::filesystem::path& stem, const hydro::StudyResult& r,
                         const Eigen::MatrixXd& restoring, const WamitScale& s)
 {
-  const std::pair<const char*, std::string> files[] = {
+  std::vector<std::pair<const char*, std::string>> files = {
       {".1", wamit_added_mass_damping(r, s)},
       {".2", wamit_excitation(r, s, WamitExcitation::haskind)},
       {".3", wamit_excitation(r, s, WamitExcitation::direct)},
       {".4", wamit_motions(r, s)},
       {".hst", wamit_hydrostatics(r, restoring, s)},
   };
+  if (!r.drift.empty()) {
+    files.emplace_back(".8", wamit_drift(r, s, WamitDrift::momentum));
+    files.emplace_back(".9", wamit_drift(r, s, WamitDrift::pressure));
+  }
   for (const auto& [extension, text] : files) {
     const std::filesystem::path p = stem.string() + extension;
     std::ofstream o(p);
