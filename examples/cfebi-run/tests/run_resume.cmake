@@ -1,11 +1,12 @@
 # An interrupted sweep resumed: the case run whole; the same case stopped (as if killed: no
 # cleanup, CFEBI_RUN_ABORT_AFTER) once two frequencies are saved, then continued with --resume;
-# the resumed results.json equals the whole run's bit for bit (--same-as 0) and so do its CSV
-# tables. A --resume of another case (another mesh level) is refused, naming the file, before
+# the resumed results.json equals the whole run's bit for bit (--same-as 0: with the pressures and
+# the drift forces, which the partial files carry) and so do its CSV tables. A --resume of
+# another case (another mesh level) is refused, naming the file, before
 # the output folder is touched.
 # -DRUNNER= -DCHECKER= -DCASE= -DOUT= -DCHECK_ARGS=the checker's counts
 file(REMOVE_RECURSE "${OUT}")
-set(common "${CASE}" --threads 1 --pressures)
+set(common "${CASE}" --threads 1 --pressures --drift)
 execute_process(COMMAND "${RUNNER}" ${common} -o "${OUT}/whole" RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the whole run exited with ${rc}")
@@ -32,7 +33,7 @@ execute_process(COMMAND "${CHECKER}" "${OUT}/resumed/results.json" ${CHECK_ARGS}
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "the resumed run's results.json differs from the whole run's")
 endif()
-foreach(table IN ITEMS radiation.csv excitation.csv motions.csv pressures.csv)
+foreach(table IN ITEMS radiation.csv excitation.csv motions.csv pressures.csv drift.csv)
   file(SHA256 "${OUT}/whole/${table}" a)
   file(SHA256 "${OUT}/resumed/${table}" b)
   if(NOT a STREQUAL b)

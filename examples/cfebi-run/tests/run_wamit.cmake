@@ -1,6 +1,7 @@
 # WAMIT-format output (docs/case-file.md, "WAMIT-format output").
 # -DRUNNER= -DREADER= -DCASE= -DOUT= [-DPUBLISHED=stem -DMODES=1,3,5 -DTOL_MOD= -DTOL_PHASE=]
-# Runs cfebi-run on CASE, then wamit_reader reads DIR/<case>.1 .2 .3 .4 .hst back, undoes the
+# Runs cfebi-run on CASE, then wamit_reader reads DIR/<case>.1 .2 .3 .4 .hst (and .8 .9 when the
+# case asks for the drift forces, as tests/cases/wamit.json does) back, undoes the
 # scaling and the conjugation and compares with results.json and hydrostatics.csv to 1e-9.
 # Without PUBLISHED the case asks for the files itself ("output": {"wamit": {"ulen": L}}, L read
 # from the case file), and the progress lines on stderr are checked; with PUBLISHED the files are
@@ -20,7 +21,11 @@ message(STATUS "${err}")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cfebi-run ${CASE} exited with ${rc}")
 endif()
-foreach(ext IN ITEMS 1 2 3 4 hst)
+set(extensions 1 2 3 4 hst)
+if(NOT PUBLISHED)
+  list(APPEND extensions 8 9)  # the case asks for the drift forces too
+endif()
+foreach(ext IN ITEMS ${extensions})
   if(NOT EXISTS "${OUT}/${name}.${ext}")
     message(FATAL_ERROR "cfebi-run wrote no ${OUT}/${name}.${ext}")
   endif()

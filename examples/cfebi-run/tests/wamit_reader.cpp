@@ -7,7 +7,10 @@
 //       conjugation (WAMIT's e^{+iωt} → cfebi's e^{−iωt}) and compares every value with
 //       results.json (A, B, X Haskind, X direct, ξ) and hydrostatics.csv (C of the floating bodies'
 //       rigid modes): |ours − theirs| ≤ TOL |theirs| for each value; checks that Mod and Pha agree
-//       with Re and Im, that every row is there once and that no PER ≤ 0 row is written.
+//       with Re and Im, that every row is there once and that no PER ≤ 0 row is written. When
+//       results.json has the drift forces, also STEM.8 (PER BETA1 BETA2 I Mod Pha Re Im, I = 6b + 1,
+//       6b + 2, 6b + 6: drift_far_field) and STEM.9 (I = 6b + 1 … 6b + 6: drift_near_field, its
+//       null entries without a row), F = Re ρ g L^k, k = 1 forces, 2 moments; BETA1 = BETA2, Im = 0.
 //   wamit_reader compare PUBLISHED_STEM STEM MODES TOL_MOD TOL_PHASE_DEG
 //       compares STEM.3 with PUBLISHED_STEM.3 (a WAMIT run of the same geometry) at every period
 //       and heading of STEM.3, for the modes MODES (comma-separated, e.g. 1,3,5): |Mod| within
@@ -198,6 +201,47 @@ int round_trip(int argc, char** argv)
   complex_file(".2", "excitation_haskind_re", "excitation_haskind_im", true);
   complex_file(".3", "excitation_re", "excitation_im", true);
   complex_file(".4", "motions_re", "motions_im", false);
+
+  // .8, .9: PER BETA1 BETA2 I Mod Pha Re Im of the mean drift; F = Re ρ g L^k (k = 1, 2)
+  auto drift_file = [&](const std::string& ext, const std::string& key, int per_body) {
+    const auto rows = read_rows(stem + ext, 8);
+    const auto& values = r[key];
+    int expected = 0;
+    for (const auto& f : values)
+      for (const auto& h : f)
+        for (const auto& v : h) expected += v.is_null() ? 0 : 1;
+    check(static_cast<int>(rows.size()) == expected,
+          stem + ext + ": " + std::to_string(rows.size()) + " rows, " + std::to_string(expected) + " expected");
+    double worst = 0, worst_polar = 0;
+    bool directions = true;
+    std::map<std::tuple<int, int, int>, int> seen;
+    for (const auto& row : rows) {
+      const int f = frequency_of(row[0], omega), h = heading_of(row[1], headings), i = static_cast<int>(row[3]) - 1;
+      const int b = i / 6, j = i % 6;
+      const int c = per_body == 6 ? j : (j == 5 ? 2 : (j < 2 ? j : -1));
+      if (f < 0 || h < 0 || i < 0 || c < 0 || per_body * b + c >= static_cast<int>(values[0][0].size()) ||
+          values[f][h][per_body * b + c].is_null()) {
+        check(false, stem + ext + ": a row with PER " + num(row[0]) + ", BETA1 " + num(row[1]) + ", I " + std::to_string(i + 1));
+        continue;
+      }
+      directions = directions && row[2] == row[1] && row[7] == 0;
+      ++seen[{f, h, i}];
+      const double x = row[6] * rho * g * std::pow(L, j < 3 ? 1 : 2), x0 = values[f][h][per_body * b + c].get<double>();
+      worst = std::max(worst, x0 == 0 ? std::abs(x) : std::abs(x - x0) / std::abs(x0));
+      worst_polar = std::max(worst_polar, std::abs(std::polar(row[4], row[5] * pi / 180) - Complex(row[6], row[7])) /
+                                              std::max(row[4], 1e-300));
+    }
+    check(static_cast<int>(seen.size()) == expected, stem + ext + ": every (PER, BETA, I) once");
+    check(directions, stem + ext + ": BETA2 = BETA1 and Im = 0 on every row");
+    check(worst <= tol, stem + ext + ": " + key + " recovered to " + num(worst) + " relative (tolerance " + num(tol) + ")");
+    check(worst_polar <= tol, stem + ext + ": Mod, Pha agree with Re, Im to " + num(worst_polar));
+  };
+  if (r.contains("drift_near_field")) {
+    drift_file(".8", "drift_far_field", 3);
+    drift_file(".9", "drift_near_field", 6);
+  } else {
+    check(!std::ifstream(stem + ".8") && !std::ifstream(stem + ".9"), "no .8, .9 files without the drift forces");
+  }
 
   // .hst: I J Cbar; C = Cbar ρ g L^k against hydrostatics.csv (C33 … C56 of each floating body)
   {
