@@ -160,3 +160,49 @@ TEST_CASE("the WAMIT writer refuses a length scale that is not positive and fini
   CHECK_THROWS_AS(cfebi::io::wamit_hydrostatics(r, Eigen::MatrixXd::Zero(5, 5), scale),
                   cfebi::invalid_argument);
 }
+
+TEST_CASE("the .8 and .9 files hold the mean drift over rho g L^k, k = 1 forces, 2 moments, each "
+          "body's momentum drift from its own box",
+          "[io][property]")
+{
+  // two bodies; box 0 holds body 1 and box 1 body 0 (the far field's columns are per box)
+  StudyResult r = made_by_hand();
+  cfebi::hydro::DriftForces d;
+  d.near_field = Eigen::MatrixXd::Zero(1, 12);
+  d.near_field(0, 0) = -4.0e4;  // body 0 surge, negative: Pha 180°
+  d.near_field(0, 5) = 8.0e4;   // body 0 yaw moment
+  d.near_field.block(0, 6, 1, 6).setConstant(std::numeric_limits<double>::quiet_NaN());  // body 1
+  d.far_field = Eigen::MatrixXd::Zero(1, 6);
+  d.far_field(0, 0) = 1.0e4;    // box 0 = body 1: surge
+  d.far_field(0, 3) = -2.0e4;   // box 1 = body 0: surge
+  d.far_field(0, 5) = 1.6e5;    // box 1 = body 0: yaw
+  d.box_ids = {3, 4};
+  d.box_bodies = {{1}, {0}};
+  r.drift = {d};
+  // ρ g = 1e4, L = 2
+  const auto near = rows(cfebi::io::wamit_drift(r, scale, cfebi::io::WamitDrift::pressure));
+  REQUIRE(near.size() == 6);  // body 1's NaN rows are left out
+  for (std::size_t i = 0; i < near.size(); ++i) {
+    REQUIRE(near[i].size() == 8);
+    CHECK(near[i][0] == Approx(pi).epsilon(1e-10));
+    CHECK(near[i][1] == Approx(30.0).epsilon(1e-10));
+    CHECK(near[i][2] == Approx(30.0).epsilon(1e-10));
+    CHECK(near[i][3] == static_cast<double>(i + 1));
+    CHECK(near[i][7] == 0.0);
+  }
+  CHECK(near[0][6] == Approx(-4.0e4 / (1.0e4 * 2)).epsilon(1e-10));
+  CHECK(near[0][4] == Approx(2.0).epsilon(1e-10));
+  CHECK(near[0][5] == 180.0);
+  CHECK(near[5][6] == Approx(8.0e4 / (1.0e4 * 4)).epsilon(1e-10));
+  CHECK(near[5][5] == 0.0);
+  const auto far = rows(cfebi::io::wamit_drift(r, scale, cfebi::io::WamitDrift::momentum));
+  REQUIRE(far.size() == 6);
+  const double mode[6] = {1, 2, 6, 7, 8, 12};
+  for (std::size_t i = 0; i < far.size(); ++i) CHECK(far[i][3] == mode[i]);
+  CHECK(far[0][6] == Approx(-2.0e4 / (1.0e4 * 2)).epsilon(1e-10));  // body 0 from box 1
+  CHECK(far[2][6] == Approx(1.6e5 / (1.0e4 * 4)).epsilon(1e-10));
+  CHECK(far[3][6] == Approx(1.0e4 / (1.0e4 * 2)).epsilon(1e-10));   // body 1 from box 0
+  // a box around both bodies gives their sum only: refused
+  r.drift[0].box_bodies = {{0, 1}, {}};
+  CHECK_THROWS_AS(cfebi::io::wamit_drift(r, scale, cfebi::io::WamitDrift::momentum), cfebi::invalid_argument);
+}
