@@ -115,6 +115,23 @@ def solve(case, progress=None):
         "RAO": (("omega", "wave_direction", "radiating_dof"), r["motions"],
                 {"units": "m/m (rad/m)", "long_name": "motion per unit wave amplitude"}),
     }
+    if "drift_near_field" in r:
+        # the mean drift forces ("output": {"drift": true}), per unit wave amplitude squared, on
+        # each body in global axes: drift_dof is each body's surge ... yaw (the first 6 n_bodies
+        # mode labels); the far field (momentum flux through the body's box) has surge, sway and
+        # yaw only, NaN for heave, roll and pitch, so that near - far lines up
+        n_bodies = r["drift_near_field"].shape[2] // 6
+        far = np.full(r["drift_near_field"].shape, np.nan)
+        for j, k in ((0, 0), (1, 1), (5, 2)):
+            far[:, :, j::6] = r["drift_far_field"][:, :, k::3]
+        coords["drift_dof"] = ("drift_dof", modes[:6 * n_bodies])
+        drift = ("omega", "wave_direction", "drift_dof")
+        data["drift_force_near_field"] = (drift, r["drift_near_field"], {
+            "units": "N/m² (N m/m²)",
+            "long_name": "mean drift force by pressure integration, moments about the reference point"})
+        data["drift_force_far_field"] = (drift, far, {
+            "units": "N/m² (N m/m²)",
+            "long_name": "mean drift force by the momentum flux through the body's box (surge, sway, yaw)"})
     attrs = {
         "rho": r["rho"],
         "g": r["g"],

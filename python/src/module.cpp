@@ -14,6 +14,8 @@
 #include "case_study.hpp"
 #include "green_points.hpp"
 
+#include <cfebi/hydro/drift_per_body.hpp>
+
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -185,7 +187,7 @@ py::dict solve(const std::string& text, const std::string& case_dir, const py::o
   const hydro::MotionModel& mm = p.model.motion_model;
   const auto& r = result.results;
   const hydro::WaveConditions& water = p.study.water;
-  return py::dict(
+  py::dict out(
       "omega"_a = vector_array(omega), "wavenumber"_a = vector_array(wavenumber),
       "period"_a = vector_array(period), "wave_direction"_a = vector_array(p.study.headings),
       "modes"_a = result.labels,
@@ -205,6 +207,16 @@ py::dict solve(const std::string& text, const std::string& case_dir, const py::o
       "symmetry"_a = std::string(hydro::to_string(result.symmetry)),
       "setup_s"_a = result.timing.setup_s, "sweep_s"_a = result.timing.sweep_s,
       "warnings"_a = warnings);
+  // the mean drift forces when the case asks for them ("output": {"drift": true}): near field six
+  // per body, far field surge, sway, yaw per body from its own box (hydro::far_field_per_body)
+  if (!result.drift.empty()) {
+    const auto nb = static_cast<int>(p.study.bodies.size());
+    std::vector<Eigen::MatrixXd> far;
+    for (const auto& d : result.drift) far.push_back(hydro::far_field_per_body(d, nb));
+    out["drift_near_field"] = stack<double>(nf, nh, 6 * nb, [&](std::size_t f) -> const auto& { return result.drift[f].near_field; });
+    out["drift_far_field"] = stack<double>(nf, nh, 3 * nb, [&](std::size_t f) -> const auto& { return far[f]; });
+  }
+  return out;
 }
 
 /// The case's combined mesh (all bodies in their boxes) as arrays; no solve.
