@@ -161,9 +161,10 @@ TEST_CASE("the WAMIT writer refuses a length scale that is not positive and fini
                   cfebi::invalid_argument);
 }
 
-TEST_CASE("the .8 and .9 files hold the mean drift over rho g L^k, k = 1 forces, 2 moments, each "
-          "body's momentum drift from its own box",
-          "[io][property]")
+TEST_CASE(
+    "the .8 and .9 files hold the mean drift over rho g L^k, k = 1 forces, 2 moments, each "
+    "body's momentum drift from its own box",
+    "[io][property]")
 {
   // two bodies; box 0 holds body 1 and box 1 body 0 (the far field's columns are per box)
   StudyResult r = made_by_hand();
@@ -173,9 +174,9 @@ TEST_CASE("the .8 and .9 files hold the mean drift over rho g L^k, k = 1 forces,
   d.near_field(0, 5) = 8.0e4;   // body 0 yaw moment
   d.near_field.block(0, 6, 1, 6).setConstant(std::numeric_limits<double>::quiet_NaN());  // body 1
   d.far_field = Eigen::MatrixXd::Zero(1, 6);
-  d.far_field(0, 0) = 1.0e4;    // box 0 = body 1: surge
-  d.far_field(0, 3) = -2.0e4;   // box 1 = body 0: surge
-  d.far_field(0, 5) = 1.6e5;    // box 1 = body 0: yaw
+  d.far_field(0, 0) = 1.0e4;   // box 0 = body 1: surge
+  d.far_field(0, 3) = -2.0e4;  // box 1 = body 0: surge
+  d.far_field(0, 5) = 1.6e5;   // box 1 = body 0: yaw
   d.box_ids = {3, 4};
   d.box_bodies = {{1}, {0}};
   r.drift = {d};
@@ -201,8 +202,9 @@ TEST_CASE("the .8 and .9 files hold the mean drift over rho g L^k, k = 1 forces,
   for (std::size_t i = 0; i < far.size(); ++i) CHECK(far[i][3] == mode[i]);
   CHECK(far[0][6] == Approx(-2.0e4 / (1.0e4 * 2)).epsilon(1e-10));  // body 0 from box 1
   CHECK(far[2][6] == Approx(1.6e5 / (1.0e4 * 4)).epsilon(1e-10));
-  CHECK(far[3][6] == Approx(1.0e4 / (1.0e4 * 2)).epsilon(1e-10));   // body 1 from box 0
+  CHECK(far[3][6] == Approx(1.0e4 / (1.0e4 * 2)).epsilon(1e-10));  // body 1 from box 0
   // a box around both bodies gives their sum only: refused
   r.drift[0].box_bodies = {{0, 1}, {}};
-  CHECK_THROWS_AS(cfebi::io::wamit_drift(r, scale, cfebi::io::WamitDrift::momentum), cfebi::invalid_argument);
+  CHECK_THROWS_AS(cfebi::io::wamit_drift(r, scale, cfebi::io::WamitDrift::momentum),
+                  cfebi::invalid_argument);
 }

@@ -210,37 +210,45 @@ int round_trip(int argc, char** argv)
     for (const auto& f : values)
       for (const auto& h : f)
         for (const auto& v : h) expected += v.is_null() ? 0 : 1;
-    check(static_cast<int>(rows.size()) == expected,
-          stem + ext + ": " + std::to_string(rows.size()) + " rows, " + std::to_string(expected) + " expected");
+    check(static_cast<int>(rows.size()) == expected, stem + ext + ": " +
+                                                         std::to_string(rows.size()) + " rows, " +
+                                                         std::to_string(expected) + " expected");
     double worst = 0, worst_polar = 0;
     bool directions = true;
     std::map<std::tuple<int, int, int>, int> seen;
     for (const auto& row : rows) {
-      const int f = frequency_of(row[0], omega), h = heading_of(row[1], headings), i = static_cast<int>(row[3]) - 1;
+      const int f = frequency_of(row[0], omega), h = heading_of(row[1], headings),
+                i = static_cast<int>(row[3]) - 1;
       const int b = i / 6, j = i % 6;
       const int c = per_body == 6 ? j : (j == 5 ? 2 : (j < 2 ? j : -1));
-      if (f < 0 || h < 0 || i < 0 || c < 0 || per_body * b + c >= static_cast<int>(values[0][0].size()) ||
+      if (f < 0 || h < 0 || i < 0 || c < 0 ||
+          per_body * b + c >= static_cast<int>(values[0][0].size()) ||
           values[f][h][per_body * b + c].is_null()) {
-        check(false, stem + ext + ": a row with PER " + num(row[0]) + ", BETA1 " + num(row[1]) + ", I " + std::to_string(i + 1));
+        check(false, stem + ext + ": a row with PER " + num(row[0]) + ", BETA1 " + num(row[1]) +
+                         ", I " + std::to_string(i + 1));
         continue;
       }
       directions = directions && row[2] == row[1] && row[7] == 0;
       ++seen[{f, h, i}];
-      const double x = row[6] * rho * g * std::pow(L, j < 3 ? 1 : 2), x0 = values[f][h][per_body * b + c].get<double>();
+      const double x = row[6] * rho * g * std::pow(L, j < 3 ? 1 : 2),
+                   x0 = values[f][h][per_body * b + c].get<double>();
       worst = std::max(worst, x0 == 0 ? std::abs(x) : std::abs(x - x0) / std::abs(x0));
-      worst_polar = std::max(worst_polar, std::abs(std::polar(row[4], row[5] * pi / 180) - Complex(row[6], row[7])) /
-                                              std::max(row[4], 1e-300));
+      worst_polar = std::max(
+          worst_polar, std::abs(std::polar(row[4], row[5] * pi / 180) - Complex(row[6], row[7])) /
+                           std::max(row[4], 1e-300));
     }
     check(static_cast<int>(seen.size()) == expected, stem + ext + ": every (PER, BETA, I) once");
     check(directions, stem + ext + ": BETA2 = BETA1 and Im = 0 on every row");
-    check(worst <= tol, stem + ext + ": " + key + " recovered to " + num(worst) + " relative (tolerance " + num(tol) + ")");
+    check(worst <= tol, stem + ext + ": " + key + " recovered to " + num(worst) +
+                            " relative (tolerance " + num(tol) + ")");
     check(worst_polar <= tol, stem + ext + ": Mod, Pha agree with Re, Im to " + num(worst_polar));
   };
   if (r.contains("drift_near_field")) {
     drift_file(".8", "drift_far_field", 3);
     drift_file(".9", "drift_near_field", 6);
   } else {
-    check(!std::ifstream(stem + ".8") && !std::ifstream(stem + ".9"), "no .8, .9 files without the drift forces");
+    check(!std::ifstream(stem + ".8") && !std::ifstream(stem + ".9"),
+          "no .8, .9 files without the drift forces");
   }
 
   // .hst: I J Cbar; C = Cbar ρ g L^k against hydrostatics.csv (C33 … C56 of each floating body)

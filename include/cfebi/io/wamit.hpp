@@ -268,7 +268,8 @@ inline std::string wamit_drift(const hydro::StudyResult& r, const WamitScale& s,
     const auto& f = r.results[k];
     const hydro::DriftForces& d = r.drift[k];
     const auto n_bodies = static_cast<int>(d.near_field.cols() / 6);
-    const Eigen::MatrixXd values = which == WamitDrift::pressure ? d.near_field : hydro::far_field_per_body(d, n_bodies);
+    const Eigen::MatrixXd values =
+        which == WamitDrift::pressure ? d.near_field : hydro::far_field_per_body(d, n_bodies);
     const int per_body = which == WamitDrift::pressure ? 6 : 3;
     for (int h = 0; h < f.n_headings(); ++h)
       for (int b = 0; b < n_bodies; ++b)
