@@ -45,7 +45,7 @@ Eigen::SparseMatrix<double> assemble_stiffness(const mesh::Mesh<E>& mesh)
   std::vector<Eigen::Triplet<double>> t;
   t.reserve(static_cast<std::size_t>(mesh.n_elements()) * E::n_nodes * E::n_nodes);
   for (int e = 0; e < mesh.n_elements(); ++e) {
-    const auto k = element_stiffness<E, Rule>(mesh.element_nodes(e), e);
+    const auto k = element_stiffness<E, Rule>(mesh::cell_coordinates(mesh, e), e);
     const auto& conn = mesh.elements[e];
     for (int a = 0; a < E::n_nodes; ++a)
       for (int b = 0; b < E::n_nodes; ++b) t.emplace_back(conn[a], conn[b], k(a, b));
@@ -66,7 +66,7 @@ Eigen::SparseMatrix<double> assemble_face_mass(const mesh::Mesh<E>& mesh, Select
   std::vector<Eigen::Triplet<double>> t;
   for (const auto& face : mesh.boundary_faces) {
     if (!select(face)) continue;
-    const auto m = face_mass<E, Rule>(mesh.element_nodes(face.element), face.local_face);
+    const auto m = face_mass<E, Rule>(mesh::cell_coordinates(mesh, face.element), face.local_face);
     const auto nodes = mesh.face_nodes(face);
     for (int a = 0; a < nf; ++a)
       for (int b = 0; b < nf; ++b) t.emplace_back(nodes[a], nodes[b], m(a, b));
@@ -94,7 +94,7 @@ Eigen::VectorXd assemble_face_load(const mesh::Mesh<E>& mesh, Select&& select, G
   Eigen::VectorXd p = Eigen::VectorXd::Zero(mesh.n_nodes());
   for (const auto& face : mesh.boundary_faces) {
     if (!select(face)) continue;
-    const auto pe = face_load<E, Rule>(mesh.element_nodes(face.element), face.local_face,
+    const auto pe = face_load<E, Rule>(mesh::cell_coordinates(mesh, face.element), face.local_face,
                                        [&](const auto& x, const auto& n) { return g(x, n, face); });
     const auto nodes = mesh.face_nodes(face);
     for (int a = 0; a < nf; ++a) p(nodes[a]) += pe(a);

@@ -105,6 +105,23 @@ struct Mesh {
   }
 };
 
+/// The coordinates of element e's nodes in the cell's own space, in the element's local order:
+/// the Point3 nodes for a 3D cell; (x, z) for a 2D cell, whose mesh lies in the plane y = 0 with
+/// nodes (x, 0, z) (section meshes, docs/theory.md "The two-dimensional method").
+template <class E>
+std::array<std::array<double, E::dim>, E::n_nodes> cell_coordinates(const Mesh<E>& mesh, int e)
+{
+  static_assert(E::dim == 2 || E::dim == 3, "cell_coordinates: cells are 2D (x, z) or 3D");
+  if constexpr (E::dim == 3) {
+    return mesh.element_nodes(e);
+  } else {
+    const auto x3 = mesh.element_nodes(e);
+    std::array<std::array<double, 2>, E::n_nodes> x{};
+    for (int a = 0; a < E::n_nodes; ++a) x[a] = {x3[a][0], x3[a][2]};
+    return x;
+  }
+}
+
 /// Appends b's nodes and elements to a, b's nodes that coincide with a's (coordinates equal up to
 /// round-off, far below `tolerance`: both are rounded to the lattice of spacing `tolerance`)
 /// becoming a's. Boundary faces are not copied: tag the joined mesh's faces afterwards (e.g.
