@@ -95,7 +95,7 @@ void integrate_towards(const Map& x_of, double s0, double s1, const std::vector<
   double dist = std::numeric_limits<double>::infinity();
   for (const auto& p : near)
     for (const auto& q : {a, b, m}) dist = std::min(dist, std::hypot(p[0] - q[0], p[1] - q[1]));
-  if (dist < 1.5 * len && level < 36) {
+  if (dist < 1.5 * len && level < 30) {
     const double sm = 0.5 * (s0 + s1);
     integrate_towards(x_of, s0, sm, near, f, level + 1);
     integrate_towards(x_of, sm, s1, near, f, level + 1);
@@ -193,7 +193,13 @@ class SectionSolver {
           };
           auto accumulate = [&](double s, double weight) {
             const auto m = element::surface_map<Face>(xf, {s});
-            const auto g = green.evaluate(p[0] - m.x[0], p[1], m.x[1]);
+            // on the collocation point's own straight face x_q − x_p (vertical side) or z_q − z_p
+            // (bottom) is zero; rounding (e.g. contracted multiply-adds in the face map) leaves
+            // ~1e-16, which ∂(ln r)/∂n_q = (x_q − x_p)·n/r² amplifies near p: snap it
+            double dx = p[0] - m.x[0], zq = m.x[1];
+            if (std::abs(dx) < 4e-15 * (1 + std::abs(p[0]))) dx = 0;
+            if (std::abs(zq - p[1]) < 4e-15 * (1 + std::abs(p[1]))) zq = p[1];
+            const auto g = green.evaluate(dx, p[1], zq);
             // G(p, q), q the source: ∂G/∂n_q = −(∂G/∂R) n_x + (∂G/∂ζ) n_z
             const Complex dgdn = -g.d_dR * m.unit_normal[0] + g.d_dzeta * m.unit_normal[1];
             const double ds = weight * m.area_element;
