@@ -146,8 +146,8 @@ TEST_CASE("The section's box irregular frequencies follow nu = K coth(Kh), K = m
   CHECK(std::abs(s[0].nu - (pi / 3) * std::tanh(2 * pi / 3)) < 1e-15);
 }
 
-TEST_CASE("Half-immersed circle, deep water: heave and sway A and B within 0.5 % of Ursell's multipoles, "
-          "energy relation and Haskind within 0.1 %",
+TEST_CASE("Half-immersed circle in deep water: heave and sway A and B within 0.5 % of Ursell's multipoles "
+          "and the energy relation and Haskind within 0.1 %",
           "[section][reference]")
 {
   const auto table = test::read_table("ursell_circle.csv");
@@ -182,7 +182,7 @@ TEST_CASE("Half-immersed circle, deep water: heave and sway A and B within 0.5 %
   CHECK(worst_identity < 1e-3);
 }
 
-TEST_CASE("Half-immersed circle: long-wave heave excitation is the hydrostatic rho g 2a, in phase with the crest",
+TEST_CASE("Half-immersed circle: long-wave heave excitation is the hydrostatic rho g 2a in phase with the crest",
           "[section][property]")
 {
   // a sign error in the incident wave, the load or the force flips or rotates X
