@@ -84,21 +84,22 @@ inline std::vector<SectionIrregularFrequency> section_irregular_frequencies(doub
 namespace detail {
 
 /// ∫ f(s) ds over [s0, s1] of a face, bisected towards the points `near` (physical, (x, z)) while a
-/// piece is closer to one of them than its length: f(s, weight) accumulates itself.
-template <class Map, class F>
+/// piece is closer to one of them than 1.5 times its length (at most 24 times), N Gauss points per
+/// piece: f(s, weight) accumulates itself.
+template <int N, class Map, class F>
 void integrate_towards(const Map& x_of, double s0, double s1, const std::vector<std::array<double, 2>>& near, F&& f,
                        int level = 0)
 {
-  using Rule = quadrature::GaussLegendre<8>;
+  using Rule = quadrature::GaussLegendre<N>;
   const auto a = x_of(s0), b = x_of(s1), m = x_of(0.5 * (s0 + s1));
   const double len = std::hypot(b[0] - a[0], b[1] - a[1]);
   double dist = std::numeric_limits<double>::infinity();
   for (const auto& p : near)
     for (const auto& q : {a, b, m}) dist = std::min(dist, std::hypot(p[0] - q[0], p[1] - q[1]));
-  if (dist < 1.5 * len && level < 30) {
+  if (dist < 1.5 * len && level < 24) {
     const double sm = 0.5 * (s0 + s1);
-    integrate_towards(x_of, s0, sm, near, f, level + 1);
-    integrate_towards(x_of, sm, s1, near, f, level + 1);
+    integrate_towards<N>(x_of, s0, sm, near, f, level + 1);
+    integrate_towards<N>(x_of, sm, s1, near, f, level + 1);
     return;
   }
   const double half = 0.5 * (s1 - s0);
@@ -185,13 +186,17 @@ class SectionSolver {
         for (int a = 0; a < Face::n_nodes; ++a) u(i, j_faces_[fi].nodes[a]) += pi * pi_pt.shape[a];
         std::vector<std::array<double, 2>> near{p, {p[0], -p[1]}};
         if (!std::isinf(depth)) near.push_back({p[0], -2 * depth - p[1]});
+        // G − S is smooth below the surface; its gradient has a log-weak point at the free-surface
+        // image only when p is on z = 0, so its pieces are refined towards that image alone
+        const std::vector<std::array<double, 2>> near_smooth{{p[0], -p[1]}};
         for (std::size_t f = 0; f < j_faces_.size(); ++f) {
           const auto& xf = j_faces_[f].x;
           auto x_of = [&](double s) {
             const auto m = element::surface_map<Face>(xf, {s});
             return std::array<double, 2>{m.x[0], m.x[1]};
           };
-          auto accumulate = [&](double s, double weight) {
+          // part = 0: the singular part S (logarithms only, cheap), part = 1: G − S (smooth)
+          auto accumulate = [&](int part, double s, double weight) {
             const auto m = element::surface_map<Face>(xf, {s});
             // on the collocation point's own straight face x_q − x_p (vertical side) or z_q − z_p
             // (bottom) is zero; rounding (e.g. contracted multiply-adds in the face map) leaves
@@ -199,7 +204,7 @@ class SectionSolver {
             double dx = p[0] - m.x[0], zq = m.x[1];
             if (std::abs(dx) < 4e-15 * (1 + std::abs(p[0]))) dx = 0;
             if (std::abs(zq - p[1]) < 4e-15 * (1 + std::abs(p[1]))) zq = p[1];
-            const auto g = green.evaluate(dx, p[1], zq);
+            const auto g = part == 0 ? green.singular(dx, p[1], zq) : green.smooth(dx, p[1], zq);
             // G(p, q), q the source: ∂G/∂n_q = −(∂G/∂R) n_x + (∂G/∂ζ) n_z
             const Complex dgdn = -g.d_dR * m.unit_normal[0] + g.d_dzeta * m.unit_normal[1];
             const double ds = weight * m.area_element;
@@ -207,11 +212,16 @@ class SectionSolver {
             const auto mq = flux_shape(s);
             for (int k = 0; k < 3; ++k) v(i, static_cast<int>(3 * f) + k) -= ds * g.value * mq[k];
           };
+          auto singular = [&](double s, double w) { accumulate(0, s, w); };
+          auto smooth = [&](double s, double w) { accumulate(1, s, w); };
           if (f == fi) {  // split at the collocation point: the log singularity sits at a piece's end
-            detail::integrate_towards(x_of, -1.0, si, near, accumulate);
-            detail::integrate_towards(x_of, si, 1.0, near, accumulate);
+            detail::integrate_towards<8>(x_of, -1.0, si, near, singular);
+            detail::integrate_towards<8>(x_of, si, 1.0, near, singular);
+            detail::integrate_towards<4>(x_of, -1.0, si, near_smooth, smooth);
+            detail::integrate_towards<4>(x_of, si, 1.0, near_smooth, smooth);
           } else {
-            detail::integrate_towards(x_of, -1.0, 1.0, near, accumulate);
+            detail::integrate_towards<8>(x_of, -1.0, 1.0, near, singular);
+            detail::integrate_towards<4>(x_of, -1.0, 1.0, near_smooth, smooth);
           }
         }
       }
