@@ -21,14 +21,17 @@ continuous on (-d, -T) and equal to the body condition on (-T, 0) (projected on 
 All overlap integrals are in closed form; M = N d/h' (rounded) exterior modes.
 
 Forces: int phi n_j ds over the wetted surface, A = -rho Re, B = -omega rho Im of it (p = i omega rho phi,
-force -int p n^B ds), non-dimensional A/(rho c^2) ... printed as A_ij/(rho L^{2+p_i+p_j}),
-B_ij/(rho omega L^{2+p_i+p_j}) with L = c (p = 0 translations, 1 roll).
+force -int p n^B ds). With c = 1 and rho = g = 1 the table holds A_ij/(rho c^{2+p_i+p_j}) and
+B_ij/(rho omega c^{2+p_i+p_j}) (p = 0 translations, 1 roll).
 
 Checks (the script stops if one fails):
-  1. convergence in the number of modes: N, 2N, 4N give the observed order (the body's corners make it
-     algebraic), the table holds 4N, and its change from 2N is below 1e-5 of the largest entry;
-  2. radiated energy: B_jj from the pressure equals 2 rho omega^2 C_g |a_0 Z_0(0) cosh... |^2 / g
-     (the far-field amplitude, both sides) to 1e-6;
+  1. convergence in the number of modes: N = 80, 160, 320 interior modes (M = N d/h' exterior); the
+     body's corners make it algebraic and, entry by entry, not monotone (the smallest "order"
+     log2(|v_160 - v_80| / |v_320 - v_160|) printed is negative for some small entries); the table
+     holds N = 320, whose change from N = 160 is below 1e-4 of the largest entry (measured <= 6.4e-6);
+  2. radiated energy: B_jj from the pressure equals 2 rho omega^2 C_g |a|^2 / g, a = a_0 cosh(kd)/N_0 the
+     far-field amplitude of phi ~ a cosh k(z+d)/cosh kd e^{ik|x|} (both sides), to 1e-6 (it is an identity
+     of the truncated system: measured 1e-13);
   3. symmetry of the sway-roll block of A and B to 1e-4 (it holds only at convergence).
 Run: /usr/bin/python3 tests/reference/rectangle_emm.py > tests/data/rectangle_emm.csv
 Columns: nu_c (= nu c), then A11 A13 A33 A22 B11 B13 B33 B22 with 1 = sway, 2 = heave, 3 = roll
@@ -201,7 +204,7 @@ def main():
             sys.exit(f"sway-roll symmetry fails at nu = {nu}: {A[('sway', 'roll')]} {A[('roll', 'sway')]}")
         print(f"{nu!r}," + ",".join(f"{v:.10g}" for v in vals[2]))
         print(f"nu={nu:.2f} changes 2N->4N max {np.max(d2) / scale:.2e}", file=sys.stderr)
-    print(f"smallest observed order in N: {worst_order:.2f}", file=sys.stderr)
+    print(f"smallest log2 ratio of successive changes over the entries (not monotone): {worst_order:.2f}", file=sys.stderr)
 
 
 if __name__ == "__main__":
