@@ -33,6 +33,7 @@
 #include <Eigen/SparseCore>
 #include <Eigen/SparseLU>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <complex>
@@ -49,12 +50,12 @@ struct SectionWater {
   std::array<double, 2> reference{0.0, 0.0};               ///< (x_r, z_r), the roll axis
 };
 
-/// Per unit length: F_ij = ω² A_ij + iω B_ij for modes sway, heave, roll; X(i, h) for the headings
+/// Per unit length: F_ij = ω² A_ij + iω B_ij for the modes 3b + (sway, heave, roll) of body b; X(i, h) for the headings
 /// β = 0 (waves travelling to +x) and β = π, per unit wave amplitude, direct and by Haskind.
 struct SectionResult {
   double omega = 0, nu = 0, wavenumber = 0, group_velocity = 0;
-  Eigen::Matrix3d added_mass, damping;
-  Eigen::Matrix<std::complex<double>, 3, 2> exciting, haskind, froude_krylov;
+  Eigen::MatrixXd added_mass, damping;                          ///< 3 n_bodies square
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 2> exciting, haskind, froude_krylov;  ///< 3 n_bodies × 2
 };
 
 /// The irregular frequencies of the 2D box |x − x_c| ≤ b, bottom at z = −h (docs/theory.md):
@@ -115,7 +116,11 @@ class SectionSolver {
   using Face = typename E::FaceElement;
   using Complex = std::complex<double>;
 
-  SectionSolver(const mesh::Mesh<E>& mesh, const SectionWater& water) : mesh_(mesh), water_(water)
+  /// `references`: the roll axis (x_r, z_r) of each body (body ids of the mesh's body faces, 0 …
+  /// n_bodies − 1); empty: water.reference for every body.
+  SectionSolver(const mesh::Mesh<E>& mesh, const SectionWater& water,
+                std::vector<std::array<double, 2>> references = {})
+      : mesh_(mesh), water_(water)
   {
     CFEBI_REQUIRE(water.rho > 0 && water.gravity > 0 && water.depth > 0,
                   "SectionSolver: rho " << water.rho << ", gravity " << water.gravity << ", depth " << water.depth
@@ -140,6 +145,14 @@ class SectionSolver {
     for (const auto& f : mesh.boundary_faces)
       if (f.tag.kind == mesh::BoundaryKind::body) body_faces_.push_back(f);
     CFEBI_REQUIRE(!body_faces_.empty(), "SectionSolver: the mesh has no body boundary");
+    for (const auto& f : body_faces_) {
+      CFEBI_REQUIRE(f.tag.body >= 0 && f.tag.body < 1000, "SectionSolver: body id " << f.tag.body << " out of range");
+      n_bodies_ = std::max(n_bodies_, f.tag.body + 1);
+    }
+    references_ = references.empty() ? std::vector<std::array<double, 2>>(static_cast<std::size_t>(n_bodies_), water.reference)
+                                     : references;
+    CFEBI_REQUIRE(static_cast<int>(references_.size()) == n_bodies_,
+                  "SectionSolver: " << references_.size() << " reference points for " << n_bodies_ << " bodies");
     // W_ij = ∫ N_i M_j ds (face by face, flux columns 3f + k)
     const int nq = 3 * static_cast<int>(j_faces_.size());
     w_ = Eigen::MatrixXd::Zero(static_cast<int>(j_nodes_.size()), nq);
@@ -158,7 +171,10 @@ class SectionSolver {
   int n_boundary_nodes() const { return static_cast<int>(j_nodes_.size()); }
   int n_flux() const { return 3 * static_cast<int>(j_faces_.size()); }
 
-  /// Q(a, i) = ∫_{S_B} n^B_i N_a ds, n^B the body normal into the fluid (out of the body).
+  int n_bodies() const { return n_bodies_; }
+
+  /// Q(a, i) = ∫_{S_B} n^B_i N_a ds, n^B the body normal into the fluid (out of the body); column
+  /// 3b + i is mode i of body b (nonzero on body b's faces only).
   const Eigen::MatrixXd& normal_loads() const { return q_; }
 
   SectionResult solve(double omega) const
@@ -260,26 +276,28 @@ class SectionSolver {
   /// ∫_{S_B} g(x, n^B) N_a ds for a complex g of the point (x, z) and the body normal; with
   /// `value` also ∫ g n^B_i ds for the three modes (Froude–Krylov integrals).
   template <class Gf>
-  Eigen::MatrixXcd body_loads(Gf&& g, Eigen::Vector3cd* value) const
+  Eigen::MatrixXcd body_loads(Gf&& g, Eigen::VectorXcd* value) const
   {
     using Rule = quadrature::GaussLegendre<8>;
-    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(mesh_.n_nodes(), value ? 1 : 3);
-    if (value) value->setZero();
+    const int nm = 3 * n_bodies_;
+    Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(mesh_.n_nodes(), value ? 1 : nm);
+    if (value) *value = Eigen::VectorXcd::Zero(nm);
     for (const auto& f : body_faces_) {
       const auto x = element::face_coordinates<E>(mesh::cell_coordinates(mesh_, f.element), f.local_face);
       const auto nodes = mesh_.face_nodes(f);
       for (int q = 0; q < Rule::n_points; ++q) {
         const auto s = element::surface_map<Face>(x, Rule::points[q]);
         const std::array<double, 2> nb{-s.unit_normal[0], -s.unit_normal[1]};  // out of V1 is into the body
-        const auto modes = mode_normals(s.x, nb);
+        const auto modes = mode_normals(s.x, nb, f.tag.body);
+        const int m0 = 3 * f.tag.body;
         const double ds = Rule::weights[q] * s.area_element;
         if (value) {
           const Complex gv = g(s.x, nb);
           for (int a = 0; a < Face::n_nodes; ++a) out(nodes[a], 0) += ds * gv * s.shape[a];
-          for (int i = 0; i < 3; ++i) (*value)(i) += ds * gv * modes[i];
+          for (int i = 0; i < 3; ++i) (*value)(m0 + i) += ds * gv * modes[i];
         } else {
           for (int a = 0; a < Face::n_nodes; ++a)
-            for (int i = 0; i < 3; ++i) out(nodes[a], i) += ds * modes[i] * s.shape[a];
+            for (int i = 0; i < 3; ++i) out(nodes[a], m0 + i) += ds * modes[i] * s.shape[a];
         }
       }
     }
@@ -300,9 +318,10 @@ class SectionSolver {
     return {s * (s - a) / (2 * a * a), (a * a - s * s) / (a * a), s * (s + a) / (2 * a * a)};
   }
 
-  std::array<double, 3> mode_normals(const std::array<double, 2>& x, const std::array<double, 2>& nb) const
+  std::array<double, 3> mode_normals(const std::array<double, 2>& x, const std::array<double, 2>& nb, int body) const
   {
-    const double rx = x[0] - water_.reference[0], rz = x[1] - water_.reference[1];
+    const auto& ref = references_[static_cast<std::size_t>(body)];
+    const double rx = x[0] - ref[0], rz = x[1] - ref[1];
     return {nb[0], nb[1], rz * nb[0] - rx * nb[1]};
   }
 
@@ -324,9 +343,10 @@ class SectionSolver {
       return std::isinf(d) ? std::exp(k * z) : (std::exp(k * z) - std::exp(-k * (z + 2 * d))) / (1 + std::exp(-2 * k * d));
     };
     const Complex I(0, 1);
-    Eigen::MatrixXcd loads(mesh_.n_nodes(), 5);
-    loads.leftCols(3) = q_.cast<Complex>();
-    std::array<Eigen::Vector3cd, 2> fk;
+    const int nm = 3 * n_bodies_;
+    Eigen::MatrixXcd loads(mesh_.n_nodes(), nm + 2);
+    loads.leftCols(nm) = q_.cast<Complex>();
+    std::array<Eigen::VectorXcd, 2> fk;
     for (int h = 0; h < 2; ++h) {
       const double c = h == 0 ? 1.0 : -1.0;
       auto phi0 = [&](const std::array<double, 2>& x) { return -I * g / omega * f(x[1]) * std::exp(I * k * c * x[0]); };
@@ -335,18 +355,21 @@ class SectionSolver {
         return e * (I * k * c * f(x[1]) * nb[0] + k * fs(x[1]) * nb[1]);
       };
       body_loads([&](const auto& x, const auto&) { return phi0(x); }, &fk[h]);
-      Eigen::Vector3cd unused;
-      loads.col(3 + h) = body_loads(dphi0_dn, &unused).col(0);  // P7 = ∫ (∇φ0 · n^B) N_a ds
+      Eigen::VectorXcd unused;
+      loads.col(nm + h) = body_loads(dphi0_dn, &unused).col(0);  // P7 = ∫ (∇φ0 · n^B) N_a ds
     }
     const Eigen::MatrixXcd phi = solve_potentials(green, loads);
     const Eigen::MatrixXcd qc = q_.cast<Complex>();
-    const Eigen::Matrix3cd qpsi = qc.transpose() * phi.leftCols(3);
+    const Eigen::MatrixXcd qpsi = qc.transpose() * phi.leftCols(nm);
+    r.exciting.resize(nm, 2);
+    r.haskind.resize(nm, 2);
+    r.froude_krylov.resize(nm, 2);
     r.added_mass = rho * qpsi.real();
     r.damping = omega * rho * qpsi.imag();
     for (int h = 0; h < 2; ++h) {
       r.froude_krylov.col(h) = -I * omega * rho * fk[h];
-      r.exciting.col(h) = -I * omega * rho * (fk[h] + qc.transpose() * phi.col(3 + h));
-      r.haskind.col(h) = -I * omega * rho * (fk[h] + phi.leftCols(3).transpose() * loads.col(3 + h));
+      r.exciting.col(h) = -I * omega * rho * (fk[h] + qc.transpose() * phi.col(nm + h));
+      r.haskind.col(h) = -I * omega * rho * (fk[h] + phi.leftCols(nm).transpose() * loads.col(nm + h));
     }
     return r;
   }
@@ -358,13 +381,15 @@ class SectionSolver {
   std::vector<int> j_nodes_;
   std::map<int, int> j_index_;
   std::vector<mesh::BoundaryFace> body_faces_;
+  int n_bodies_ = 1;
+  std::vector<std::array<double, 2>> references_;
   Eigen::MatrixXd w_, q_;
 };
 
 /// The 2D energy relation (docs/theory.md): B_ij = [X_i(0) X̄_j(0) + X_i(π) X̄_j(π)] / (4ρ g C_g).
-inline Eigen::Matrix3d section_energy_damping(const SectionResult& r, double rho, double gravity)
+inline Eigen::MatrixXd section_energy_damping(const SectionResult& r, double rho, double gravity)
 {
-  const Eigen::Matrix3cd xx = r.exciting * r.exciting.adjoint();
+  const Eigen::MatrixXcd xx = r.exciting * r.exciting.adjoint();
   return xx.real() / (4 * rho * gravity * r.group_velocity);
 }
 
