@@ -218,3 +218,56 @@ TEST_CASE("Half-immersed circle: the coupled solve converges to Ursell's values 
     CHECK(order > 1.5);
   }
 }
+
+namespace {
+
+// two half-immersed circles of radius 1 centred at x = ±2: in boxes of half width 1.5 (apart) or 2
+// (touching: join_sections makes them one enclosing box)
+mesh::Mesh<Quad9> two_circles(int n, double box_half)
+{
+  auto m = mesh::circle_in_rectangle<Quad9>(
+      {.radius = a, .half_width = box_half, .depth = box_depth, .n = n, .centre = -2, .body = 0});
+  mesh::join_sections(m, mesh::circle_in_rectangle<Quad9>(
+                             {.radius = a, .half_width = box_half, .depth = box_depth, .n = n, .centre = 2, .body = 1}));
+  return m;
+}
+
+}  // namespace
+
+TEST_CASE("Two circles side by side: touching boxes join into one enclosing box", "[section][property]")
+{
+  const auto apart = two_circles(4, 1.5), touching = two_circles(4, 2.0);
+  CHECK(apart.boundary_faces.size() == 2 * circle_mesh<Quad9>(4).boundary_faces.size());
+  CHECK(touching.boundary_faces.size() == apart.boundary_faces.size() - 8);  // the shared side, 4 faces each
+  CHECK(touching.n_nodes() == apart.n_nodes() - (2 * 4 + 1));                // its 9 nodes merged
+  for (const auto& f : touching.boundary_faces)
+    if (f.tag.kind == mesh::BoundaryKind::box_face) {
+      const auto x = mesh::cell_coordinates(touching, f.element);
+      const auto& local = Quad9::faces[static_cast<std::size_t>(f.local_face)];
+      CHECK(std::abs(x[static_cast<std::size_t>(local[2])][0]) > 1e-12);  // no S_J face left on x = 0
+    }
+}
+
+TEST_CASE("Two circles side by side: separate boxes and one enclosing box give the same six-mode A and B "
+          "with the energy relation and Haskind",
+          "[section][property]")
+{
+  // two different S_J (and irregular frequencies: apart nu_1 = 1.142, enclosing box 0.742, 0.951 …)
+  // for the same physical problem: agreement to the discretisation error (measured 4e-4 at n = 4)
+  const auto apart = two_circles(4, 1.5), touching = two_circles(4, 2.0);
+  const std::vector<std::array<double, 2>> axes{{-2, 0}, {2, 0}};
+  hydro::SectionSolver<Quad9> s0(apart, {.rho = 1, .gravity = 1}, axes), s1(touching, {.rho = 1, .gravity = 1}, axes);
+  REQUIRE(s0.n_bodies() == 2);
+  for (double nu : {0.3, 0.5}) {
+    const auto r0 = s0.solve(std::sqrt(nu)), r1 = s1.solve(std::sqrt(nu));
+    REQUIRE(r0.added_mass.rows() == 6);
+    const double sa = r0.added_mass.cwiseAbs().maxCoeff(), sb = r0.damping.cwiseAbs().maxCoeff();
+    CHECK((r0.added_mass - r1.added_mass).cwiseAbs().maxCoeff() < 2e-3 * sa);
+    CHECK((r0.damping - r1.damping).cwiseAbs().maxCoeff() < 2e-3 * sb);
+    CHECK((r0.added_mass - r0.added_mass.transpose()).cwiseAbs().maxCoeff() < 1e-5 * sa);
+    CHECK((hydro::section_energy_damping(r0, 1, 1) - r0.damping).cwiseAbs().maxCoeff() < 1e-3 * sb);
+    CHECK((r0.haskind - r0.exciting).cwiseAbs().maxCoeff() < 1e-3 * r0.exciting.cwiseAbs().maxCoeff());
+    // the mirror symmetry x → −x maps body 0's heave onto body 1's
+    CHECK(std::abs(r0.added_mass(1, 1) - r0.added_mass(4, 4)) < 1e-6 * sa);
+  }
+}

@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <vector>
 
 namespace cfebi::mesh {
@@ -36,6 +37,8 @@ struct CircleInRectangle {
   double depth = 2;        ///< h > a: the rectangle's bottom at z = −h
   int n = 4;               ///< cells per block side: 3n × n cells in all
   bool on_seabed = false;  ///< the bottom z = −h is the seabed (tag seabed, not part of S_J)
+  double centre = 0;       ///< x of the circle's centre (and of the rectangle's)
+  int body = 0;            ///< the body id of the arc and the box id of the rectangle
 };
 
 template <class E>
@@ -70,7 +73,7 @@ Mesh<E> circle_in_rectangle(const CircleInRectangle& s)
     }
     const std::array<double, 2> arc{a * std::cos(theta), -a * std::sin(theta)};
     const double v = static_cast<double>(J) / (p * nr);
-    return Point3{(1 - v) * arc[0] + v * outer[0], 0.0, (1 - v) * arc[1] + v * outer[1]};
+    return Point3{s.centre + (1 - v) * arc[0] + v * outer[0], 0.0, (1 - v) * arc[1] + v * outer[1]};
   };
 
   const long lattice_i = p * nt + 1L;
@@ -93,13 +96,13 @@ Mesh<E> circle_in_rectangle(const CircleInRectangle& s)
       const int e = mesh.n_elements();
       mesh.elements.push_back(conn);
       // quadrilateral faces 0 … 3 are ξ = −1, +1, η = −1, +1 (element.hpp); ξ runs clockwise, η outward
-      if (i == 0) mesh.boundary_faces.push_back({e, 0, {BoundaryKind::free_surface, 0, BoxFace::none}});
-      if (i == nt - 1) mesh.boundary_faces.push_back({e, 1, {BoundaryKind::free_surface, 0, BoxFace::none}});
-      if (j == 0) mesh.boundary_faces.push_back({e, 2, {BoundaryKind::body, 0, BoxFace::none}});
+      if (i == 0) mesh.boundary_faces.push_back({e, 0, {BoundaryKind::free_surface, s.body, BoxFace::none}});
+      if (i == nt - 1) mesh.boundary_faces.push_back({e, 1, {BoundaryKind::free_surface, s.body, BoxFace::none}});
+      if (j == 0) mesh.boundary_faces.push_back({e, 2, {BoundaryKind::body, s.body, BoxFace::none}});
       if (j == nr - 1) {
         const int block = i / s.n;
-        BoundaryTag tag{BoundaryKind::box_face, 0, block == 0 ? BoxFace::x_max : block == 1 ? BoxFace::bottom : BoxFace::x_min};
-        if (block == 1 && s.on_seabed) tag = {BoundaryKind::seabed, 0, BoxFace::none};
+        BoundaryTag tag{BoundaryKind::box_face, s.body, block == 0 ? BoxFace::x_max : block == 1 ? BoxFace::bottom : BoxFace::x_min};
+        if (block == 1 && s.on_seabed) tag = {BoundaryKind::seabed, s.body, BoxFace::none};
         mesh.boundary_faces.push_back({e, 3, tag});
       }
     }
@@ -216,6 +219,34 @@ Mesh<E> rectangle_in_rectangle(const RectangleInRectangle& s)
       if (std::abs(x0 - c) < tol && z0 > -t - tol) mesh.boundary_faces.push_back({e, 0, body});
     }
   return mesh;
+}
+
+/// Joins section b to section a: b's nodes that coincide with a's become a's (mesh.hpp's
+/// append_merging), b's boundary faces are appended, and a face that lies on both (two boxes that
+/// touch along a side) is dropped with its twin: it is now inside the fluid. Two circles side by side
+/// in touching rectangles thus make one enclosing box; in rectangles apart, two boxes.
+template <class E>
+void join_sections(Mesh<E>& a, const Mesh<E>& b, double tolerance = 1e-9)
+{
+  const int offset = a.n_elements();
+  append_merging(a, b, tolerance);
+  for (auto f : b.boundary_faces) {
+    f.element += offset;
+    a.boundary_faces.push_back(f);
+  }
+  using Key = std::vector<int>;
+  auto key = [&](const BoundaryFace& f) {
+    const auto n = a.face_nodes(f);
+    Key k(n.begin(), n.end());
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::map<Key, int> count;
+  for (const auto& f : a.boundary_faces) ++count[key(f)];
+  std::vector<BoundaryFace> kept;
+  for (const auto& f : a.boundary_faces)
+    if (count[key(f)] == 1) kept.push_back(f);
+  a.boundary_faces = std::move(kept);
 }
 
 }  // namespace cfebi::mesh
