@@ -3,21 +3,26 @@
 /// The two-dimensional coupled method (docs/theory.md, "The two-dimensional method"): a body
 /// section in the (x, z) plane inside the rectangle S_J, quadratic quadrilaterals (Quad8, Quad9)
 /// in V1, and on S_J the 2D wave-source potential (InfiniteDepthGreen2D, FiniteDepthGreen2D,
-/// normalised to −ln r) with the 2D jump π at the collocation points. Everything is per unit length.
+/// normalised to −ln r) with the 2D jump π at the collocation points. Everything is per unit
+/// length.
 ///
 ///   K1 = K_s − ν M_F (fem/assembly.hpp on the 2D mesh),  K2 = −W V⁻¹ U on the S_J nodes,
-///   U_ij = π N_j(p_i) − ∫ N_j ∂G(p_i, q)/∂n_q ds,  V_ij = −∫ G(p_i, q) M_j ds,  W_ij = ∫ N_i M_j ds,
+///   U_ij = π N_j(p_i) − ∫ N_j ∂G(p_i, q)/∂n_q ds,  V_ij = −∫ G(p_i, q) M_j ds,  W_ij = ∫ N_i M_j
+///   ds,
 ///
-/// with n out of V1, flux functions M_j discontinuous quadratic per S_J face (nodes at the Gauss points
-/// s = −√(3/5), 0, √(3/5), collocated there). The logarithmic and near-logarithmic integrals (the source
-/// point and its free-surface and seabed images) are integrated by bisection of the face towards them.
-/// The coupled system is solved by a sparse LU of the complex matrix (the 2D problems are small).
+/// with n out of V1, flux functions M_j discontinuous quadratic per S_J face (nodes at the Gauss
+/// points s = −√(3/5), 0, √(3/5), collocated there). The logarithmic and near-logarithmic integrals
+/// (the source point and its free-surface and seabed images) are integrated by bisection of the
+/// face towards them. The coupled system is solved by a sparse LU of the complex matrix (the 2D
+/// problems are small).
 ///
-/// Modes of the section (index 0, 1, 2): sway (x), heave (z) and roll, the rotation about the y axis
-/// through the reference point, n^B_2 = (z − z_r) n^B_x − (x − x_r) n^B_z (the y component of r × n^B).
+/// Modes of the section (index 0, 1, 2): sway (x), heave (z) and roll, the rotation about the y
+/// axis through the reference point, n^B_2 = (z − z_r) n^B_x − (x − x_r) n^B_z (the y component of
+/// r × n^B).
 ///
 ///   cfebi::hydro::SectionSolver<Quad9> s(mesh, {.rho = 1025, .depth = inf});
-///   auto r = s.solve(omega);   // r.added_mass, r.damping, r.exciting (headings 0 and π), r.haskind
+///   auto r = s.solve(omega);   // r.added_mass, r.damping, r.exciting (headings 0 and π),
+///   r.haskind
 
 #include <cfebi/core/constants.hpp>
 #include <cfebi/core/error.hpp>
@@ -50,28 +55,34 @@ struct SectionWater {
   std::array<double, 2> reference{0.0, 0.0};               ///< (x_r, z_r), the roll axis
 };
 
-/// Per unit length: F_ij = ω² A_ij + iω B_ij for the modes 3b + (sway, heave, roll) of body b; X(i, h) for the headings
-/// β = 0 (waves travelling to +x) and β = π, per unit wave amplitude, direct and by Haskind.
+/// Per unit length: F_ij = ω² A_ij + iω B_ij for the modes 3b + (sway, heave, roll) of body b; X(i,
+/// h) for the headings β = 0 (waves travelling to +x) and β = π, per unit wave amplitude, direct
+/// and by Haskind.
 struct SectionResult {
   double omega = 0, nu = 0, wavenumber = 0, group_velocity = 0;
-  Eigen::MatrixXd added_mass, damping;                          ///< 3 n_bodies square
-  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 2> exciting, haskind, froude_krylov;  ///< 3 n_bodies × 2
+  Eigen::MatrixXd added_mass, damping;  ///< 3 n_bodies square
+  Eigen::Matrix<std::complex<double>, Eigen::Dynamic, 2> exciting, haskind,
+      froude_krylov;  ///< 3 n_bodies × 2
 };
 
 /// The irregular frequencies of the 2D box |x − x_c| ≤ b, bottom at z = −h (docs/theory.md):
 /// φ_m = sin(mπ(x − x_c + b)/(2b)) Z(z), K_m = mπ/(2b); lifted box ν_m = K_m coth(K_m h),
-/// on the seabed (h = d) ν_m = K_m tanh(K_m d). Odd m are even in x (heave), even m odd (sway, roll).
+/// on the seabed (h = d) ν_m = K_m tanh(K_m d). Odd m are even in x (heave), even m odd (sway,
+/// roll).
 struct SectionIrregularFrequency {
   int m = 0;
   double nu = 0;
   bool even_in_x = false;
 };
 
-inline std::vector<SectionIrregularFrequency> section_irregular_frequencies(double half_width, double box_depth,
-                                                                            bool on_seabed, double nu_max)
+inline std::vector<SectionIrregularFrequency> section_irregular_frequencies(double half_width,
+                                                                            double box_depth,
+                                                                            bool on_seabed,
+                                                                            double nu_max)
 {
-  CFEBI_REQUIRE(half_width > 0 && box_depth > 0, "section_irregular_frequencies: box half width " << half_width
-                                                      << " and depth " << box_depth << " must be positive");
+  CFEBI_REQUIRE(half_width > 0 && box_depth > 0, "section_irregular_frequencies: box half width "
+                                                     << half_width << " and depth " << box_depth
+                                                     << " must be positive");
   std::vector<SectionIrregularFrequency> out;
   for (int m = 1;; ++m) {
     const double K = m * pi / (2 * half_width);
@@ -88,8 +99,8 @@ namespace detail {
 /// piece is closer to one of them than 1.5 times its length (at most 24 times), N Gauss points per
 /// piece: f(s, weight) accumulates itself.
 template <int N, class Map, class F>
-void integrate_towards(const Map& x_of, double s0, double s1, const std::vector<std::array<double, 2>>& near, F&& f,
-                       int level = 0)
+void integrate_towards(const Map& x_of, double s0, double s1,
+                       const std::vector<std::array<double, 2>>& near, F&& f, int level = 0)
 {
   using Rule = quadrature::GaussLegendre<N>;
   const auto a = x_of(s0), b = x_of(s1), m = x_of(0.5 * (s0 + s1));
@@ -104,7 +115,8 @@ void integrate_towards(const Map& x_of, double s0, double s1, const std::vector<
     return;
   }
   const double half = 0.5 * (s1 - s0);
-  for (int i = 0; i < Rule::n_points; ++i) f(s0 + half * (Rule::points[i][0] + 1), half * Rule::weights[i]);
+  for (int i = 0; i < Rule::n_points; ++i)
+    f(s0 + half * (Rule::points[i][0] + 1), half * Rule::weights[i]);
 }
 
 }  // namespace detail
@@ -123,8 +135,8 @@ class SectionSolver {
       : mesh_(mesh), water_(water)
   {
     CFEBI_REQUIRE(water.rho > 0 && water.gravity > 0 && water.depth > 0,
-                  "SectionSolver: rho " << water.rho << ", gravity " << water.gravity << ", depth " << water.depth
-                                        << " must be positive");
+                  "SectionSolver: rho " << water.rho << ", gravity " << water.gravity << ", depth "
+                                        << water.depth << " must be positive");
     ks_ = fem::assemble_stiffness(mesh);
     mf_ = fem::assemble_face_mass(mesh, mesh::BoundaryKind::free_surface);
     // S_J: the box faces, their nodes numbered in order of first use
@@ -132,7 +144,8 @@ class SectionSolver {
       if (f.tag.kind != mesh::BoundaryKind::box_face) continue;
       JFace jf;
       const auto nodes = mesh.face_nodes(f);
-      const auto x = element::face_coordinates<E>(mesh::cell_coordinates(mesh, f.element), f.local_face);
+      const auto x =
+          element::face_coordinates<E>(mesh::cell_coordinates(mesh, f.element), f.local_face);
       for (int a = 0; a < Face::n_nodes; ++a) {
         const auto [it, inserted] = j_index_.emplace(nodes[a], static_cast<int>(j_nodes_.size()));
         if (inserted) j_nodes_.push_back(nodes[a]);
@@ -146,13 +159,16 @@ class SectionSolver {
       if (f.tag.kind == mesh::BoundaryKind::body) body_faces_.push_back(f);
     CFEBI_REQUIRE(!body_faces_.empty(), "SectionSolver: the mesh has no body boundary");
     for (const auto& f : body_faces_) {
-      CFEBI_REQUIRE(f.tag.body >= 0 && f.tag.body < 1000, "SectionSolver: body id " << f.tag.body << " out of range");
+      CFEBI_REQUIRE(f.tag.body >= 0 && f.tag.body < 1000,
+                    "SectionSolver: body id " << f.tag.body << " out of range");
       n_bodies_ = std::max(n_bodies_, f.tag.body + 1);
     }
-    references_ = references.empty() ? std::vector<std::array<double, 2>>(static_cast<std::size_t>(n_bodies_), water.reference)
+    references_ = references.empty() ? std::vector<std::array<double, 2>>(
+                                           static_cast<std::size_t>(n_bodies_), water.reference)
                                      : references;
     CFEBI_REQUIRE(static_cast<int>(references_.size()) == n_bodies_,
-                  "SectionSolver: " << references_.size() << " reference points for " << n_bodies_ << " bodies");
+                  "SectionSolver: " << references_.size() << " reference points for " << n_bodies_
+                                    << " bodies");
     // W_ij = ∫ N_i M_j ds (face by face, flux columns 3f + k)
     const int nq = 3 * static_cast<int>(j_faces_.size());
     w_ = Eigen::MatrixXd::Zero(static_cast<int>(j_nodes_.size()), nq);
@@ -163,7 +179,8 @@ class SectionSolver {
         const auto mq = flux_shape(Rule::points[q][0]);
         for (int a = 0; a < Face::n_nodes; ++a)
           for (int k = 0; k < 3; ++k)
-            w_(j_faces_[f].nodes[a], static_cast<int>(3 * f) + k) += Rule::weights[q] * s.area_element * s.shape[a] * mq[k];
+            w_(j_faces_[f].nodes[a], static_cast<int>(3 * f) + k) +=
+                Rule::weights[q] * s.area_element * s.shape[a] * mq[k];
       }
     q_ = body_loads([](const auto&, const auto&) { return Complex(0); }, nullptr).real();
   }
@@ -179,7 +196,8 @@ class SectionSolver {
 
   SectionResult solve(double omega) const
   {
-    CFEBI_REQUIRE(std::isfinite(omega) && omega > 0, "SectionSolver::solve: omega " << omega << " must be positive");
+    CFEBI_REQUIRE(std::isfinite(omega) && omega > 0,
+                  "SectionSolver::solve: omega " << omega << " must be positive");
     const double nu = omega * omega / water_.gravity;
     if (std::isinf(water_.depth)) return solve_with(omega, green::InfiniteDepthGreen2D(nu));
     return solve_with(omega, green::FiniteDepthGreen2D(nu, water_.depth));
@@ -224,13 +242,15 @@ class SectionSolver {
             // G(p, q), q the source: ∂G/∂n_q = −(∂G/∂R) n_x + (∂G/∂ζ) n_z
             const Complex dgdn = -g.d_dR * m.unit_normal[0] + g.d_dzeta * m.unit_normal[1];
             const double ds = weight * m.area_element;
-            for (int a = 0; a < Face::n_nodes; ++a) u(i, j_faces_[f].nodes[a]) -= ds * m.shape[a] * dgdn;
+            for (int a = 0; a < Face::n_nodes; ++a)
+              u(i, j_faces_[f].nodes[a]) -= ds * m.shape[a] * dgdn;
             const auto mq = flux_shape(s);
             for (int k = 0; k < 3; ++k) v(i, static_cast<int>(3 * f) + k) -= ds * g.value * mq[k];
           };
           auto singular = [&](double s, double w) { accumulate(0, s, w); };
           auto smooth = [&](double s, double w) { accumulate(1, s, w); };
-          if (f == fi) {  // split at the collocation point: the log singularity sits at a piece's end
+          if (f ==
+              fi) {  // split at the collocation point: the log singularity sits at a piece's end
             detail::integrate_towards<8>(x_of, -1.0, si, near, singular);
             detail::integrate_towards<8>(x_of, si, 1.0, near, singular);
             detail::integrate_towards<4>(x_of, -1.0, si, near_smooth, smooth);
@@ -261,7 +281,8 @@ class SectionSolver {
     std::vector<Eigen::Triplet<Complex>> t;
     const Eigen::SparseMatrix<double> k1 = ks_ - nu * mf_;
     for (int c = 0; c < k1.outerSize(); ++c)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(k1, c); it; ++it) t.emplace_back(it.row(), it.col(), it.value());
+      for (Eigen::SparseMatrix<double>::InnerIterator it(k1, c); it; ++it)
+        t.emplace_back(it.row(), it.col(), it.value());
     for (int a = 0; a < k2.rows(); ++a)
       for (int b = 0; b < k2.cols(); ++b) t.emplace_back(j_nodes_[a], j_nodes_[b], k2(a, b));
     Eigen::SparseMatrix<Complex> s(mesh_.n_nodes(), mesh_.n_nodes());
@@ -269,7 +290,8 @@ class SectionSolver {
     s.makeCompressed();
     Eigen::SparseLU<Eigen::SparseMatrix<Complex>> lu;
     lu.compute(s);
-    CFEBI_REQUIRE(lu.info() == Eigen::Success, "SectionSolver: the coupled system is singular at nu = " << nu);
+    CFEBI_REQUIRE(lu.info() == Eigen::Success,
+                  "SectionSolver: the coupled system is singular at nu = " << nu);
     return lu.solve(loads);
   }
 
@@ -283,11 +305,13 @@ class SectionSolver {
     Eigen::MatrixXcd out = Eigen::MatrixXcd::Zero(mesh_.n_nodes(), value ? 1 : nm);
     if (value) *value = Eigen::VectorXcd::Zero(nm);
     for (const auto& f : body_faces_) {
-      const auto x = element::face_coordinates<E>(mesh::cell_coordinates(mesh_, f.element), f.local_face);
+      const auto x =
+          element::face_coordinates<E>(mesh::cell_coordinates(mesh_, f.element), f.local_face);
       const auto nodes = mesh_.face_nodes(f);
       for (int q = 0; q < Rule::n_points; ++q) {
         const auto s = element::surface_map<Face>(x, Rule::points[q]);
-        const std::array<double, 2> nb{-s.unit_normal[0], -s.unit_normal[1]};  // out of V1 is into the body
+        const std::array<double, 2> nb{-s.unit_normal[0],
+                                       -s.unit_normal[1]};  // out of V1 is into the body
         const auto modes = mode_normals(s.x, nb, f.tag.body);
         const int m0 = 3 * f.tag.body;
         const double ds = Rule::weights[q] * s.area_element;
@@ -310,7 +334,8 @@ class SectionSolver {
     element::NodeCoordinates<Face, 2> x{};
   };
 
-  static constexpr std::array<double, 3> flux_nodes{-0.7745966692414834, 0.0, 0.7745966692414834};  // ∓√(3/5), 0
+  static constexpr std::array<double, 3> flux_nodes{-0.7745966692414834, 0.0,
+                                                    0.7745966692414834};  // ∓√(3/5), 0
 
   static std::array<double, 3> flux_shape(double s)
   {
@@ -318,7 +343,8 @@ class SectionSolver {
     return {s * (s - a) / (2 * a * a), (a * a - s * s) / (a * a), s * (s + a) / (2 * a * a)};
   }
 
-  std::array<double, 3> mode_normals(const std::array<double, 2>& x, const std::array<double, 2>& nb, int body) const
+  std::array<double, 3> mode_normals(const std::array<double, 2>& x,
+                                     const std::array<double, 2>& nb, int body) const
   {
     const auto& ref = references_[static_cast<std::size_t>(body)];
     const double rx = x[0] - ref[0], rz = x[1] - ref[1];
@@ -335,12 +361,17 @@ class SectionSolver {
     r.wavenumber = special::wavenumber(nu, d);
     r.group_velocity = special::group_velocity(omega, d, g);
     const double k = r.wavenumber;
-    // incident wave φ0 = −(ig/ω) f(z) e^{ikx cos β}, β = 0, π (docs/theory.md "The two-dimensional method")
+    // incident wave φ0 = −(ig/ω) f(z) e^{ikx cos β}, β = 0, π (docs/theory.md "The two-dimensional
+    // method")
     auto f = [&](double z) {
-      return std::isinf(d) ? std::exp(k * z) : (std::exp(k * z) + std::exp(-k * (z + 2 * d))) / (1 + std::exp(-2 * k * d));
+      return std::isinf(d)
+                 ? std::exp(k * z)
+                 : (std::exp(k * z) + std::exp(-k * (z + 2 * d))) / (1 + std::exp(-2 * k * d));
     };
     auto fs = [&](double z) {
-      return std::isinf(d) ? std::exp(k * z) : (std::exp(k * z) - std::exp(-k * (z + 2 * d))) / (1 + std::exp(-2 * k * d));
+      return std::isinf(d)
+                 ? std::exp(k * z)
+                 : (std::exp(k * z) - std::exp(-k * (z + 2 * d))) / (1 + std::exp(-2 * k * d));
     };
     const Complex I(0, 1);
     const int nm = 3 * n_bodies_;
@@ -349,7 +380,9 @@ class SectionSolver {
     std::array<Eigen::VectorXcd, 2> fk;
     for (int h = 0; h < 2; ++h) {
       const double c = h == 0 ? 1.0 : -1.0;
-      auto phi0 = [&](const std::array<double, 2>& x) { return -I * g / omega * f(x[1]) * std::exp(I * k * c * x[0]); };
+      auto phi0 = [&](const std::array<double, 2>& x) {
+        return -I * g / omega * f(x[1]) * std::exp(I * k * c * x[0]);
+      };
       auto dphi0_dn = [&](const std::array<double, 2>& x, const std::array<double, 2>& nb) {
         const Complex e = -I * g / omega * std::exp(I * k * c * x[0]);
         return e * (I * k * c * f(x[1]) * nb[0] + k * fs(x[1]) * nb[1]);
@@ -369,7 +402,8 @@ class SectionSolver {
     for (int h = 0; h < 2; ++h) {
       r.froude_krylov.col(h) = -I * omega * rho * fk[h];
       r.exciting.col(h) = -I * omega * rho * (fk[h] + qc.transpose() * phi.col(nm + h));
-      r.haskind.col(h) = -I * omega * rho * (fk[h] + phi.leftCols(nm).transpose() * loads.col(nm + h));
+      r.haskind.col(h) =
+          -I * omega * rho * (fk[h] + phi.leftCols(nm).transpose() * loads.col(nm + h));
     }
     return r;
   }
