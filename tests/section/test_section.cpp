@@ -301,3 +301,31 @@ TEST_CASE(
     CHECK(std::abs(r0.added_mass(1, 1) - r0.added_mass(4, 4)) < 1e-6 * sa);
   }
 }
+
+TEST_CASE(
+    "The predicted irregular frequency of the section's box spoils heave there and only there",
+    "[section][property]")
+{
+  // at the box's first (heave-class) irregular frequency the result depends on the box; a box of
+  // another size, whose irregular frequencies lie elsewhere, is the reference. Sway (odd class) is
+  // unaffected; 1 % away the two boxes agree on both (measured 7e-3 at nu_1, 4.5e-5 at 0.99 nu_1).
+  const auto m15 = circle_mesh<Quad9>(4);
+  const auto m125 =
+      mesh::circle_in_rectangle<Quad9>({.radius = a, .half_width = 1.25, .depth = 1.25, .n = 4});
+  hydro::SectionSolver<Quad9> s15(m15, {.rho = 1, .gravity = 1}),
+      s125(m125, {.rho = 1, .gravity = 1});
+  const auto irregular =
+      hydro::section_irregular_frequencies(box_half_width, box_depth, false, 2.0);
+  REQUIRE(irregular.front().even_in_x);
+  const double nu1 = irregular.front().nu;
+  auto differences = [&](double nu) {
+    const auto r0 = s15.solve(std::sqrt(nu)), r1 = s125.solve(std::sqrt(nu));
+    return std::array<double, 2>{std::abs(r0.added_mass(1, 1) / r1.added_mass(1, 1) - 1),
+                                 std::abs(r0.added_mass(0, 0) / r1.added_mass(0, 0) - 1)};
+  };
+  const auto at = differences(nu1), near = differences(0.99 * nu1);
+  CHECK(at[0] > 1e-3);  // heave spoiled
+  CHECK(at[1] < 1e-4);  // sway not
+  CHECK(near[0] < 1e-4);
+  CHECK(near[1] < 1e-4);
+}
