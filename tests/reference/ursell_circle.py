@@ -36,8 +36,12 @@ Checks (the script stops if one fails):
   2. radiated energy: B from the pressure equals B from the far-field amplitude C
      (phi ~ C e^{-Ky} e^{iK|x|}: B = omega rho |C|^2 for both sides together) to 1e-7;
   3. limits: heave A -> 1 for Ka -> oo (phi = 0 on y = 0, the odd image makes a rigid full circle);
-     sway A -> 1 for Ka -> 0 (rigid wall, even image); sway A for Ka -> oo equals the series of the
-     odd-image problem (phi = 0 on y = 0), computed here independently by Fourier series;
+     sway A -> 1 for Ka -> 0 (rigid wall, even image; Ka = 1e-4 within 1e-3); sway A for Ka -> oo
+     equals the series of the odd-image problem (phi = 0 on y = 0), computed here independently by
+     Fourier series (0.405285, i.e. 4/pi^2); the Ka -> oo values are extrapolated linearly in 1/Ka
+     from Ka = 40 and 80 and must be within 5e-3 (measured 1.3e-4 heave, 7.1e-4 sway).
+  No published table was at hand to compare with (Ursell 1949 and Vugts 1968 give figures and few
+  numbers); the checks above are independent of the method's own truncation.
 Run: /usr/bin/python3 tests/reference/ursell_circle.py > tests/data/ursell_circle.csv
 Columns: Ka, A33, B33, A11, B11 (non-dimensional as above; 1 = sway/x, 3 = heave/z), 12 digits.
 """
