@@ -13,6 +13,7 @@
 #include <cfebi/hydro/modes.hpp>
 #include <cfebi/hydro/motions.hpp>
 #include <cfebi/hydro/radiation.hpp>
+#include <cfebi/hydro/section.hpp>
 #include <cfebi/hydro/study.hpp>
 #include <cfebi/hydro/symmetric_system.hpp>
 #include <cfebi/hydro/waves.hpp>

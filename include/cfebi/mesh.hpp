@@ -4,5 +4,6 @@
 #include <cfebi/mesh/block_mesher.hpp>
 #include <cfebi/mesh/mesh.hpp>
 #include <cfebi/mesh/quality.hpp>
+#include <cfebi/mesh/section_mesh.hpp>
 #include <cfebi/mesh/semisubmersible.hpp>
 #include <cfebi/mesh/shapes.hpp>
