@@ -42,6 +42,31 @@ struct CircleInRectangle {
   int body = 0;            ///< the body id of the arc and the box id of the rectangle
 };
 
+namespace detail {
+/// The node list of lattice cell (i, j) of a structured mesh of degree-p cells: node k of the
+/// cell sits at lattice index (p i + p(ξ_k + 1)/2, p j + p(η_k + 1)/2); `id` (lattice_i columns,
+/// −1 where no node yet) numbers the lattice points, new ones are added to `mesh` at
+/// position(I, J).
+template <class E, class Position>
+std::array<int, E::n_nodes> lattice_cell(int i, int j, int p, long lattice_i, std::vector<int>& id, Mesh<E>& mesh,
+                                         Position&& position)
+{
+  std::array<int, E::n_nodes> conn{};
+  for (int k = 0; k < E::n_nodes; ++k) {
+    const auto& xi = E::reference_nodes[k];
+    const long I = p * i + std::lround(p * (xi[0] + 1) / 2);
+    const long J = p * j + std::lround(p * (xi[1] + 1) / 2);
+    int& node = id[static_cast<std::size_t>(I + lattice_i * J)];
+    if (node < 0) {
+      node = mesh.n_nodes();
+      mesh.nodes.push_back(position(I, J));
+    }
+    conn[k] = node;
+  }
+  return conn;
+}
+}  // namespace detail
+
 template <class E>
 Mesh<E> circle_in_rectangle(const CircleInRectangle& s)
 {
@@ -85,18 +110,7 @@ Mesh<E> circle_in_rectangle(const CircleInRectangle& s)
   Mesh<E> mesh;
   for (int j = 0; j < nr; ++j)
     for (int i = 0; i < nt; ++i) {
-      std::array<int, E::n_nodes> conn{};
-      for (int k = 0; k < E::n_nodes; ++k) {
-        const auto& xi = E::reference_nodes[k];
-        const long I = p * i + std::lround(p * (xi[0] + 1) / 2);
-        const long J = p * j + std::lround(p * (xi[1] + 1) / 2);
-        int& node = id[static_cast<std::size_t>(I + lattice_i * J)];
-        if (node < 0) {
-          node = mesh.n_nodes();
-          mesh.nodes.push_back(position(I, J));
-        }
-        conn[k] = node;
-      }
+      const auto conn = detail::lattice_cell<E>(i, j, p, lattice_i, id, mesh, position);
       const int e = mesh.n_elements();
       mesh.elements.push_back(conn);
       // quadrilateral faces 0 … 3 are ξ = −1, +1, η = −1, +1 (element.hpp); ξ runs clockwise, η
@@ -214,18 +228,9 @@ Mesh<E> rectangle_in_rectangle(const RectangleInRectangle& s)
   for (int j = 0; j < nz; ++j)
     for (int i = 0; i < nx; ++i) {
       if (in_body(i, j)) continue;
-      std::array<int, E::n_nodes> conn{};
-      for (int k = 0; k < E::n_nodes; ++k) {
-        const auto& xi = E::reference_nodes[k];
-        const long I = p * i + std::lround(p * (xi[0] + 1) / 2);
-        const long J = p * j + std::lround(p * (xi[1] + 1) / 2);
-        int& node = id[static_cast<std::size_t>(I + lattice_i * J)];
-        if (node < 0) {
-          node = mesh.n_nodes();
-          mesh.nodes.push_back({coordinate(xe, I), 0.0, coordinate(ze, J)});
-        }
-        conn[k] = node;
-      }
+      const auto conn = detail::lattice_cell<E>(i, j, p, lattice_i, id, mesh, [&](long I, long J) {
+        return Point3{coordinate(xe, I), 0.0, coordinate(ze, J)};
+      });
       const int e = mesh.n_elements();
       mesh.elements.push_back(conn);
       const double x0 = xe[static_cast<std::size_t>(i)], x1 = xe[static_cast<std::size_t>(i) + 1];
