@@ -45,6 +45,7 @@
 #include <cmath>
 #include <complex>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace cfebi::hydro {
@@ -68,28 +69,38 @@ namespace detail {
 using Complex = std::complex<double>;
 using CVector3 = Eigen::Vector3cd;
 
-/// Surface gradient Σ_kl g^{kl} (∂f/∂ξ_k) t_l (t_k = ∂x/∂ξ_k, g_kl = t_k · t_l) of the face
-/// interpolation of nodal values f at reference point s of face element F with node coordinates x.
-template <class F, class Values>
-CVector3 surface_gradient(const element::NodeCoordinates<F, 3>& x, const typename F::Point& s, const Values& f)
-{
-  const auto g = F::gradients(s);
-  std::array<Eigen::Vector3d, 2> t{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
-  std::array<Complex, 2> df{};
-  for (int a = 0; a < F::n_nodes; ++a)
-    for (int k = 0; k < 2; ++k) {
-      t[static_cast<std::size_t>(k)] += g[a][k] * Eigen::Vector3d(x[a][0], x[a][1], x[a][2]);
-      df[static_cast<std::size_t>(k)] += g[a][k] * f[a];
-    }
-  Eigen::Matrix2d metric;
-  metric << t[0].dot(t[0]), t[0].dot(t[1]), t[1].dot(t[0]), t[1].dot(t[1]);
-  const Eigen::Matrix2d inv = metric.inverse();
-  CVector3 out = CVector3::Zero();
-  for (int k = 0; k < 2; ++k)
-    for (int l = 0; l < 2; ++l)
-      out += (inv(k, l) * df[static_cast<std::size_t>(k)]) * t[static_cast<std::size_t>(l)].cast<Complex>();
-  return out;
-}
+/// The surface gradient of face interpolations at reference point s of face element F with node
+/// coordinates x: ∇_s f = Σ_k (∂f/∂ξ_k) t^k with the dual tangents t^k = Σ_l g^{kl} t_l
+/// (t_k = ∂x/∂ξ_k, g_kl = t_k · t_l). Made once per point, applied to the nodal values of every
+/// heading.
+template <class F>
+class SurfaceGradient {
+ public:
+  SurfaceGradient(const element::NodeCoordinates<F, 3>& x, const typename F::Point& s) : g_(F::gradients(s))
+  {
+    std::array<Eigen::Vector3d, 2> t{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+    for (int a = 0; a < F::n_nodes; ++a)
+      for (int k = 0; k < 2; ++k) t[static_cast<std::size_t>(k)] += g_[a][k] * Eigen::Vector3d(x[a][0], x[a][1], x[a][2]);
+    Eigen::Matrix2d metric;
+    metric << t[0].dot(t[0]), t[0].dot(t[1]), t[1].dot(t[0]), t[1].dot(t[1]);
+    const Eigen::Matrix2d inv = metric.inverse();
+    for (int k = 0; k < 2; ++k)
+      dual_[static_cast<std::size_t>(k)] = (inv(k, 0) * t[0] + inv(k, 1) * t[1]).cast<Complex>();
+  }
+
+  template <class Values>
+  CVector3 operator()(const Values& f) const
+  {
+    std::array<Complex, 2> df{};
+    for (int a = 0; a < F::n_nodes; ++a)
+      for (int k = 0; k < 2; ++k) df[static_cast<std::size_t>(k)] += g_[a][k] * f[a];
+    return df[0] * dual_[0] + df[1] * dual_[1];
+  }
+
+ private:
+  decltype(F::gradients(std::declval<typename F::Point>())) g_;
+  std::array<CVector3, 2> dual_{};
+};
 
 /// The edges (quad_edges numbering) of a quadratic quadrilateral face whose three nodes lie on
 /// z = 0 (within tol).
@@ -220,6 +231,7 @@ Eigen::MatrixXd near_field_drift(const mesh::Mesh<E>& mesh, const FrequencyResul
     // -- the wetted surface
     for (int q = 0; q < Rule::n_points; ++q) {
       const auto s = element::surface_map<Face>(x, Rule::points[q], face.local_face);
+      const detail::SurfaceGradient<Face> surface_gradient(x, Rule::points[q]);
       const double w = Rule::weights[q] * s.area_element;
       const mesh::Point3 p{s.x[0], s.x[1], s.x[2]};
       const Eigen::Vector3d n(-s.unit_normal[0], -s.unit_normal[1], -s.unit_normal[2]);
@@ -235,7 +247,7 @@ Eigen::MatrixXd near_field_drift(const mesh::Mesh<E>& mesh, const FrequencyResul
         }
         for (int i = 0; i < ni; ++i)
           if (modes.body(i) == b) dn += xi(h, i) * (-i_omega * n_i(i));
-        const CVector3 grad = detail::surface_gradient<Face>(x, Rule::points[q], values) + grad0 -
+        const CVector3 grad = surface_gradient(values) + grad0 -
                               (n.cast<Complex>() * (n(0) * grad0(0) + n(1) * grad0(1) + n(2) * grad0(2))) +
                               n.cast<Complex>() * dn;
         const Complex p1 = i_omega * rho * phi;
@@ -402,6 +414,7 @@ void far_field_drift(const mesh::Mesh<E>& mesh, const bie::BoundarySurface<Face>
     };
     for (int q = 0; q < Rule::n_points; ++q) {
       const auto s = element::surface_map<Face>(x, Rule::points[q]);
+      const detail::SurfaceGradient<Face> surface_gradient(x, Rule::points[q]);
       const double w = Rule::weights[q] * s.area_element;
       const mesh::Point3 p{s.x[0], s.x[1], s.x[2]};
       for (int h = 0; h < nh; ++h) {
@@ -412,7 +425,7 @@ void far_field_drift(const mesh::Mesh<E>& mesh, const bie::BoundarySurface<Face>
           values[static_cast<std::size_t>(a)] = phi_nodes(node[static_cast<std::size_t>(a)], h);
           dn += s.shape[a] * flux(fl[static_cast<std::size_t>(a)], h);
         }
-        CVector3 grad = detail::surface_gradient<Face>(x, Rule::points[q], values) + grad0;
+        CVector3 grad = surface_gradient(values) + grad0;
         grad(axis) = sign * dn;  // the normal component: the integral equation's flux (and ∂φ0/∂n)
         // (ρ/4)|∇φ|² n_h − (ρ/2) Re(∂_hφ ∂φ*/∂n), h = x, y
         const double quad = 0.25 * rho * grad.squaredNorm();
